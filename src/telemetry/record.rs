@@ -1,0 +1,88 @@
+//! The per-step record and the recorder interface.
+
+use crate::airframe::AirframeModel;
+use crate::outcome::Outcome;
+use crate::types::{Command, Reference, RotorVec, SensedState};
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// Everything logged at one instant of a flight.
+#[derive(Clone, Debug)]
+pub struct StepRecord {
+    /// Simulation time, s.
+    pub t: f64,
+    /// True position of the centre of mass, world, m.
+    pub p_w: Vector3<f64>,
+    /// True velocity, world, m/s.
+    pub v_w: Vector3<f64>,
+    /// True attitude, body → world.
+    pub q_wb: UnitQuaternion<f64>,
+    /// True ZYX Euler angles `[φ, θ, ψ]`, rad.
+    pub euler: Vector3<f64>,
+    /// True body angular velocity, body frame, rad/s.
+    pub omega_b: Vector3<f64>,
+    /// What the controller last saw.
+    pub sensed: SensedState,
+    /// The reference at `t`.
+    pub reference: Reference,
+    /// The command held at `t` (with the controller's diagnostics).
+    pub command: Command,
+    /// Rotor speeds the mixer asked for, rad/s.
+    pub rotor_speeds_wanted: RotorVec,
+    /// Actual rotor speeds, rad/s.
+    pub rotor_speeds: RotorVec,
+    /// Motor voltages, V.
+    pub voltages: RotorVec,
+    /// Rotor thrusts, N.
+    pub thrusts: RotorVec,
+    /// Wind (air velocity) at the vehicle, world, m/s.
+    pub wind_w: Vector3<f64>,
+    /// The body touches the ground.
+    pub in_contact: bool,
+}
+
+/// What a recorder may want to know before the first step.
+#[derive(Clone, Debug)]
+pub struct FlightInfo<'a> {
+    /// Scenario name.
+    pub name: &'a str,
+    /// The true (plant) airframe.
+    pub airframe: &'a AirframeModel,
+    /// Physics rate, Hz.
+    pub physics_rate_hz: f64,
+    /// Log rate, Hz.
+    pub log_rate_hz: f64,
+    /// Flight duration, s.
+    pub duration_s: f64,
+    /// Reference positions sampled over the flight (for drawing the wanted path), world, m.
+    pub reference_path: &'a [Vector3<f64>],
+    /// Whether there is a ground plane at z = 0.
+    pub ground: bool,
+}
+
+/// A sink for flight telemetry.
+pub trait Recorder {
+    /// Called once before the first record.
+    fn begin(&mut self, info: &FlightInfo<'_>) -> Result<(), TelemetryError>;
+    /// Called at every logged step, in time order.
+    fn record(&mut self, record: &StepRecord) -> Result<(), TelemetryError>;
+    /// A discrete event (fault injected, contact, guard), at time `t`.
+    fn event(&mut self, t: f64, text: &str) -> Result<(), TelemetryError>;
+    /// Called once at the end, also after a divergence; flushes everything.
+    fn finish(&mut self, outcome: &Outcome) -> Result<(), TelemetryError>;
+}
+
+/// Telemetry failures (an output file could not be written, a viewer went away).
+#[derive(Debug, thiserror::Error)]
+pub enum TelemetryError {
+    /// Writing a file failed.
+    #[error("cannot write {path}: {source}")]
+    Io {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Any other recorder failure.
+    #[error("{0}")]
+    Other(String),
+}

@@ -1,0 +1,116 @@
+//! The messages that cross the sensor → controller → actuator boundary.
+//!
+//! These live in a module of their own so that `control/` can depend on them without depending
+//! on `plant/` or `sensors/`: the controller sees [`SensedState`] and [`Reference`], returns a
+//! [`Command`], and has no path to the simulator's truth (`plant::TruthState`).
+
+use arrayvec::ArrayVec;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// The most rotors an airframe may have. Per-rotor arrays are fixed-capacity so the physics
+/// tick never allocates.
+pub const MAX_ROTORS: usize = 8;
+
+/// One value per rotor, in the airframe's rotor order.
+pub type RotorVec = ArrayVec<f64, MAX_ROTORS>;
+
+/// A rotor vector of `n` zeros.
+pub fn rotor_zeros(n: usize) -> RotorVec {
+    (0..n).map(|_| 0.0).collect()
+}
+
+/// What the controller is allowed to know: the paper's 12 states as measured, plus rotor speeds.
+///
+/// Angles are ZYX Euler angles `[φ, θ, ψ]` (roll, pitch, yaw) of the body (FLU) in the world (ENU)
+/// frame; `euler_rates` are their time derivatives (not body rates), as in the paper's (31).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SensedState {
+    /// Time the measurement refers to, s.
+    pub t: f64,
+    /// `[φ, θ, ψ]`, rad.
+    pub euler: Vector3<f64>,
+    /// `[φ̇, θ̇, ψ̇]`, rad/s.
+    pub euler_rates: Vector3<f64>,
+    /// Position of the centre of mass in the world frame, m.
+    pub p_w: Vector3<f64>,
+    /// Velocity of the centre of mass in the world frame, m/s.
+    pub v_w: Vector3<f64>,
+    /// Measured rotor speeds, rad/s (unsigned magnitudes).
+    pub rotor_speeds: RotorVec,
+}
+
+impl SensedState {
+    /// The paper's state vector (31): `[φ, φ̇, θ, θ̇, ψ, ψ̇, x, ẋ, y, ẏ, z, ż]`.
+    pub fn paper_state(&self) -> [f64; 12] {
+        let (e, de, p, v) = (self.euler, self.euler_rates, self.p_w, self.v_w);
+        [
+            e.x, de.x, e.y, de.y, e.z, de.z, p.x, v.x, p.y, v.y, p.z, v.z,
+        ]
+    }
+}
+
+/// The wanted trajectory at one instant: value, first and second derivative.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Reference {
+    /// Wanted position, world frame, m.
+    pub p_w: Vector3<f64>,
+    /// Wanted velocity, world frame, m/s.
+    pub v_w: Vector3<f64>,
+    /// Wanted acceleration, world frame, m/s².
+    pub a_w: Vector3<f64>,
+    /// Wanted yaw ψ_d, rad.
+    pub yaw: f64,
+    /// ψ̇_d, rad/s.
+    pub yaw_rate: f64,
+    /// ψ̈_d, rad/s².
+    pub yaw_accel: f64,
+}
+
+/// The controller's output in the paper's input convention (14).
+///
+/// `u[0] = U1` total thrust, N; `u[1] = U2` and `u[2] = U3` roll and pitch thrust differences, N
+/// (the torques are `arm · U2`, `arm · U3`); `u[3] = U4` yaw torque, N·m.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Command {
+    /// `[U1, U2, U3, U4]` in N, N, N, N·m.
+    pub u: [f64; 4],
+    /// What the controller computed on the way, for logging and analysis.
+    pub diagnostics: ControlDiagnostics,
+}
+
+/// Intermediate quantities of a control update, logged beside the command.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ControlDiagnostics {
+    /// Sliding surfaces `[s_φ, s_θ, s_ψ, s_x, s_y, s_z]` (zeros for controllers without them).
+    pub surfaces: [f64; 6],
+    /// Desired roll and pitch `[φ_d, θ_d]`, rad.
+    pub roll_pitch_desired: [f64; 2],
+    /// Guards hit in this update (arcsin clip, |U1| ≈ 0, cos φ cos θ → 0).
+    pub guards: GuardCounts,
+}
+
+/// How often a numerical guard of the control law was needed. Summed over a flight.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GuardCounts {
+    /// An arcsin argument outside [−1, 1] was clipped.
+    pub arcsin_clipped: u64,
+    /// |U1| was below ε, so Ux = Uy = 0 was used.
+    pub thrust_near_zero: u64,
+    /// cos φ · cos θ was below its floor in the U1 denominator.
+    pub tilt_denominator: u64,
+}
+
+impl GuardCounts {
+    /// Adds another update's counts.
+    pub fn accumulate(&mut self, other: &GuardCounts) {
+        self.arcsin_clipped += other.arcsin_clipped;
+        self.thrust_near_zero += other.thrust_near_zero;
+        self.tilt_denominator += other.tilt_denominator;
+    }
+
+    /// Total number of guard hits.
+    pub fn total(&self) -> u64 {
+        self.arcsin_clipped + self.thrust_near_zero + self.tilt_denominator
+    }
+}
