@@ -28,6 +28,7 @@ pub mod outcome;
 pub mod plant;
 pub mod reference;
 pub mod report;
+pub mod rng;
 pub mod scenario;
 pub mod sensors;
 pub mod sim;

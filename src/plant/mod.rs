@@ -1,1 +1,12 @@
-//! (in progress)
+//! The plant: the airframe as one rapier3d rigid body (plus an optional ground), driven by
+//! external wrenches, read back as [`TruthState`].
+//!
+//! rapier uses glam types; conversion to nalgebra happens only in `convert.rs`, so the rest of
+//! quadlab speaks nalgebra.
+
+mod convert;
+mod truth;
+mod world;
+
+pub use truth::{euler_rates_from_body_rates, TruthState};
+pub use world::{InitialState, Plant, PlantError, PlantParams};

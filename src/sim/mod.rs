@@ -1,1 +1,9 @@
-//! (in progress)
+//! The tick: one flight from t = 0 to the end, every part at its declared rate.
+
+mod fault;
+mod flight;
+mod schedule;
+
+pub use fault::{Fault, FaultKind};
+pub use flight::{body_wrench, fly, FlightResult, FlightSetup, FlightStats, GroundPolicy};
+pub use schedule::{RateError, Rates, Schedule};

@@ -1,0 +1,449 @@
+//! One flight: the physics tick of DESIGN.md, from t = 0 to the end, ending in an [`Outcome`].
+
+use super::fault::{Fault, FaultKind};
+use super::schedule::{Rates, Schedule};
+use crate::actuation::{rotor_wrench, Mixer, MotorBank, MotorKind};
+use crate::airframe::AirframeModel;
+use crate::control::Controller;
+use crate::outcome::Outcome;
+use crate::plant::{InitialState, Plant, PlantError, PlantParams, TruthState};
+use crate::reference::Trajectory;
+use crate::rng::{flight_rng, FlightRng};
+use crate::sensors::{SensorSpec, SensorSuite};
+use crate::telemetry::{FlightInfo, Recorder, StepRecord, TelemetryError};
+use crate::types::{Command, GuardCounts, RotorVec};
+use crate::wind::WindField;
+use nalgebra::Vector3;
+
+/// What touching the ground means for this flight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GroundPolicy {
+    /// No ground at all (the paper's flights).
+    #[default]
+    None,
+    /// A ground plane the vehicle may stand on (take-off and landing).
+    Allowed,
+    /// A ground plane whose touch ends the flight as [`Outcome::Crashed`].
+    Crash,
+}
+
+/// Everything a flight needs, built and validated by the scenario layer.
+pub struct FlightSetup {
+    /// Scenario name (for recorders).
+    pub name: String,
+    /// The true airframe the plant is built from (nominal × mismatch).
+    pub plant_airframe: AirframeModel,
+    /// The airframe the mixer and motor driver believe (the nominal one).
+    pub nominal_airframe: AirframeModel,
+    /// Gravity, m/s².
+    pub gravity: f64,
+    /// Ground.
+    pub ground: GroundPolicy,
+    /// Initial body state.
+    pub initial: InitialState,
+    /// Initial rotor speed, rad/s (`None`: the plant's hover speed).
+    pub initial_rotor_speed: Option<f64>,
+    /// Rotor speed model.
+    pub motors: MotorKind,
+    /// The controller (believes the nominal airframe).
+    pub controller: Box<dyn Controller>,
+    /// The reference.
+    pub trajectory: Box<dyn Trajectory>,
+    /// Sensor imperfections.
+    pub sensors: SensorSpec,
+    /// Wind at the vehicle.
+    pub wind: Box<dyn WindField>,
+    /// Timed faults.
+    pub faults: Vec<Fault>,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Rates.
+    pub rates: Rates,
+    /// The flight's seed (sensors draw from it).
+    pub seed: u64,
+    /// Distance from the origin beyond which the flight has left its envelope, m.
+    pub envelope_radius_m: f64,
+}
+
+/// Counters over a whole flight.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FlightStats {
+    /// Physics steps taken.
+    pub steps: u64,
+    /// Controller updates.
+    pub control_updates: u64,
+    /// Mixer requests where some rotor's ω² was negative (clipped to 0), counted per rotor.
+    pub mixer_clipped: u64,
+    /// Physics steps × rotors with the motor voltage at its upper limit.
+    pub voltage_at_max: u64,
+    /// Physics steps × rotors with the motor voltage at its lower limit.
+    pub voltage_at_min: u64,
+    /// Control-law guards hit.
+    pub guards: GuardCounts,
+    /// Faults injected (time, description).
+    pub faults: Vec<(f64, String)>,
+    /// First time the body touched the ground, s.
+    pub first_contact_s: Option<f64>,
+}
+
+/// How a flight went.
+#[derive(Clone, Debug)]
+pub struct FlightResult {
+    /// How it ended.
+    pub outcome: Outcome,
+    /// Simulated time reached, s.
+    pub t_end: f64,
+    /// Counters.
+    pub stats: FlightStats,
+}
+
+/// Speeds beyond which the simulation is no longer a flight but a numerical blow-up.
+const MAX_SPEED_MPS: f64 = 1e3;
+const MAX_BODY_RATE_RAD_S: f64 = 1e3;
+
+/// Flies `setup`, handing every logged step to each recorder. Telemetry failures end the flight
+/// with an error (after the recorders were asked to finish); everything else is an [`Outcome`].
+pub fn fly(
+    mut setup: FlightSetup,
+    recorders: &mut [&mut dyn Recorder],
+) -> Result<FlightResult, TelemetryError> {
+    let schedule = setup
+        .rates
+        .schedule()
+        .map_err(|e| TelemetryError::Other(e.to_string()))?;
+    let mut state = Tick::new(&mut setup, schedule);
+    let reference_path = sample_reference_path(setup.trajectory.as_ref(), setup.duration_s);
+    let info = FlightInfo {
+        name: &setup.name,
+        airframe: &setup.plant_airframe,
+        physics_rate_hz: setup.rates.physics_hz,
+        log_rate_hz: setup.rates.log_hz,
+        duration_s: setup.duration_s,
+        reference_path: &reference_path,
+        ground: setup.ground != GroundPolicy::None,
+    };
+    for r in recorders.iter_mut() {
+        r.begin(&info)?;
+    }
+    let outcome = state.run(&mut setup, recorders);
+    let outcome = match outcome {
+        Ok(outcome) => outcome,
+        Err(e) => {
+            for r in recorders.iter_mut() {
+                let _ = r.finish(&Outcome::Diverged {
+                    t: state.t,
+                    reason: format!("telemetry failed: {e}"),
+                });
+            }
+            return Err(e);
+        }
+    };
+    for r in recorders.iter_mut() {
+        r.event(state.t, &format!("outcome: {outcome}"))?;
+        r.finish(&outcome)?;
+    }
+    Ok(FlightResult {
+        outcome,
+        t_end: state.t,
+        stats: state.stats,
+    })
+}
+
+fn sample_reference_path(trajectory: &dyn Trajectory, duration_s: f64) -> Vec<Vector3<f64>> {
+    let n = ((duration_s * 20.0).ceil() as usize).clamp(2, 20_000);
+    (0..=n)
+        .map(|k| trajectory.at(duration_s * k as f64 / n as f64).p_w)
+        .collect()
+}
+
+/// The flight's running state between ticks.
+struct Tick {
+    plant: Plant,
+    mixer: Mixer,
+    motors: MotorBank,
+    sensors: SensorSuite,
+    rng: FlightRng,
+    schedule: Schedule,
+    dt: f64,
+    n_steps: u64,
+    t: f64,
+    thrust_scale: Vec<f64>,
+    command: Command,
+    wanted: RotorVec,
+    sensed: Option<crate::types::SensedState>,
+    pending_faults: Vec<Fault>,
+    stats: FlightStats,
+}
+
+impl Tick {
+    fn new(setup: &mut FlightSetup, schedule: Schedule) -> Tick {
+        let dt = setup.rates.dt();
+        let plant_params = PlantParams {
+            dt,
+            gravity: setup.gravity,
+            ground: setup.ground != GroundPolicy::None,
+        };
+        let plant = Plant::new(&setup.plant_airframe, &plant_params, &setup.initial);
+        let n = setup.plant_airframe.rotors.len();
+        let w0 = setup
+            .initial_rotor_speed
+            .unwrap_or_else(|| setup.plant_airframe.hover_rotor_speed(setup.gravity));
+        let motors = MotorBank::new(
+            setup.motors,
+            n,
+            setup.plant_airframe.motor,
+            setup.nominal_airframe.motor,
+            w0,
+        );
+        let delay_steps = (setup.sensors.delay_s * setup.rates.physics_hz).round() as usize;
+        let mut pending_faults = setup.faults.clone();
+        pending_faults.sort_by(|a, b| a.at_s.total_cmp(&b.at_s));
+        pending_faults.reverse();
+        setup.controller.reset();
+        Tick {
+            plant,
+            // The scenario layer has already built a mixer from this airframe successfully.
+            mixer: Mixer::new(&setup.nominal_airframe)
+                .expect("mixer validated by the scenario layer"),
+            wanted: motors.speeds().clone(),
+            motors,
+            sensors: SensorSuite::new(setup.sensors, delay_steps),
+            rng: flight_rng(setup.seed),
+            schedule,
+            dt,
+            n_steps: (setup.duration_s * setup.rates.physics_hz).round() as u64,
+            t: 0.0,
+            thrust_scale: vec![1.0; n],
+            command: Command::default(),
+            sensed: None,
+            pending_faults,
+            stats: FlightStats::default(),
+        }
+    }
+
+    fn run(
+        &mut self,
+        setup: &mut FlightSetup,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<Outcome, TelemetryError> {
+        for k in 0..=self.n_steps {
+            // Times are k·dt, not a running sum, so logs line up exactly with the schedule.
+            self.t = k as f64 * self.dt;
+            let truth = self.plant.truth();
+            if let Some(outcome) = self.check(&truth, setup) {
+                self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
+                return Ok(outcome);
+            }
+            self.apply_faults(recorders)?;
+            self.sensors.push_truth(&truth, self.motors.speeds());
+            if self.schedule.sensor_due(k) || self.sensed.is_none() {
+                self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
+            }
+            if self.schedule.control_due(k) {
+                self.control(setup);
+            }
+            let wind_w = setup.wind.velocity(self.t, &truth.p_w);
+            if k == self.n_steps {
+                self.log(k, &truth, wind_w, setup, recorders, true)?;
+                break;
+            }
+            self.log(k, &truth, wind_w, setup, recorders, false)?;
+            if let Err(e) = self.physics_step(&truth, &wind_w, setup) {
+                let outcome = Outcome::Diverged {
+                    t: self.t,
+                    reason: e.to_string(),
+                };
+                return Ok(outcome);
+            }
+            self.stats.steps += 1;
+        }
+        Ok(Outcome::Completed)
+    }
+
+    /// Divergence, crash and envelope checks on the state at `t`.
+    fn check(&mut self, truth: &TruthState, setup: &FlightSetup) -> Option<Outcome> {
+        let t = self.t;
+        if !truth.is_finite() {
+            return Some(Outcome::Diverged {
+                t,
+                reason: "the body's state became non-finite".into(),
+            });
+        }
+        if truth.v_w.norm() > MAX_SPEED_MPS || truth.omega_b.norm() > MAX_BODY_RATE_RAD_S {
+            return Some(Outcome::Diverged {
+                t,
+                reason: format!(
+                    "speed {:.3e} m/s or body rate {:.3e} rad/s beyond any flight",
+                    truth.v_w.norm(),
+                    truth.omega_b.norm()
+                ),
+            });
+        }
+        if truth.in_contact && self.stats.first_contact_s.is_none() {
+            self.stats.first_contact_s = Some(t);
+            if setup.ground == GroundPolicy::Crash {
+                return Some(Outcome::Crashed {
+                    t,
+                    vertical_speed: truth.v_w.z,
+                });
+            }
+        }
+        if truth.p_w.norm() > setup.envelope_radius_m {
+            return Some(Outcome::LeftEnvelope {
+                t,
+                reason: format!(
+                    "{:.1} m from the origin (envelope radius {} m)",
+                    truth.p_w.norm(),
+                    setup.envelope_radius_m
+                ),
+            });
+        }
+        None
+    }
+
+    fn apply_faults(&mut self, recorders: &mut [&mut dyn Recorder]) -> Result<(), TelemetryError> {
+        while self
+            .pending_faults
+            .last()
+            .is_some_and(|f| f.at_s <= self.t + 0.5 * self.dt)
+        {
+            let fault = self.pending_faults.pop().expect("checked non-empty");
+            match &fault.kind {
+                FaultKind::RotorThrustLoss { rotor, fraction } => {
+                    if let Some(s) = self.thrust_scale.get_mut(rotor - 1) {
+                        *s = 1.0 - fraction;
+                    }
+                }
+                FaultKind::MotorStuck { rotor } => self.motors.set_stuck(rotor - 1),
+                FaultKind::SensorDropout { duration_s } => {
+                    self.sensors.drop_out_until(self.t + duration_s)
+                }
+                FaultKind::SensorNan => self.sensors.corrupt(),
+            }
+            let text = format!("fault: {}", fault.kind);
+            for r in recorders.iter_mut() {
+                r.event(self.t, &text)?;
+            }
+            self.stats.faults.push((self.t, fault.kind.to_string()));
+        }
+        Ok(())
+    }
+
+    fn control(&mut self, setup: &mut FlightSetup) {
+        let sensed = self.sensed.as_ref().expect("sampled before control");
+        let reference = setup.trajectory.at(self.t);
+        self.command = setup.controller.update(self.t, sensed, &reference);
+        self.stats.control_updates += 1;
+        self.stats
+            .guards
+            .accumulate(&self.command.diagnostics.guards);
+        let out = self.mixer.speeds(&self.command.u);
+        self.stats.mixer_clipped += out.clipped as u64;
+        self.wanted = out.speeds;
+    }
+
+    fn physics_step(
+        &mut self,
+        truth: &TruthState,
+        wind_w: &Vector3<f64>,
+        setup: &FlightSetup,
+    ) -> Result<(), PlantError> {
+        self.motors.step(self.dt, &self.wanted);
+        let limits = &setup.plant_airframe.motor;
+        if matches!(setup.motors, MotorKind::Dc { .. }) {
+            for &v in self.motors.voltages() {
+                self.stats.voltage_at_max += (v >= limits.voltage_max) as u64;
+                self.stats.voltage_at_min += (v <= limits.voltage_min) as u64;
+            }
+        }
+        let (force_w, torque_b) = body_wrench(
+            &setup.plant_airframe,
+            truth,
+            &self.motors,
+            &self.thrust_scale,
+            wind_w,
+        );
+        self.plant.set_wrench(&force_w, &torque_b)?;
+        self.plant.step()
+    }
+
+    fn log(
+        &mut self,
+        k: u64,
+        truth: &TruthState,
+        wind_w: Vector3<f64>,
+        setup: &FlightSetup,
+        recorders: &mut [&mut dyn Recorder],
+        force: bool,
+    ) -> Result<(), TelemetryError> {
+        if recorders.is_empty() || !(force || self.schedule.log_due(k)) {
+            return Ok(());
+        }
+        let wrench = rotor_wrench(
+            &setup.plant_airframe,
+            self.motors.speeds(),
+            self.motors.accels(),
+            &self.thrust_scale,
+            &truth.omega_b,
+        );
+        let record = StepRecord {
+            t: self.t,
+            p_w: truth.p_w,
+            v_w: truth.v_w,
+            q_wb: truth.q_wb,
+            euler: truth.euler(),
+            omega_b: truth.omega_b,
+            sensed: self
+                .sensed
+                .clone()
+                .unwrap_or_else(|| self.sensors.sample(self.t, &mut self.rng)),
+            reference: setup.trajectory.at(self.t),
+            command: self.command,
+            rotor_speeds_wanted: self.wanted.clone(),
+            rotor_speeds: self.motors.speeds().clone(),
+            voltages: self.motors.voltages().clone(),
+            thrusts: wrench.thrusts,
+            wind_w,
+            in_contact: truth.in_contact,
+        };
+        for r in recorders.iter_mut() {
+            r.record(&record)?;
+        }
+        Ok(())
+    }
+}
+
+/// The total external wrench on the body besides gravity: rotors (thrust, reaction,
+/// gyroscopic) in the body frame, translational drag on the air-relative velocity (8) in world
+/// axes, and the aerodynamic friction torque opposing the body rates.
+///
+/// The friction is applied as `−Kfa ⊙ Ω|Ω|`, a true damping; the paper's `−Kfa·rate²` has one
+/// sign whatever the direction of rotation (spec A6), which is unphysical in a plant. The
+/// controllers still use the paper's form in their model: a small, deliberate mismatch.
+pub fn body_wrench(
+    airframe: &AirframeModel,
+    truth: &TruthState,
+    motors: &MotorBank,
+    thrust_scale: &[f64],
+    wind_w: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let rotors = rotor_wrench(
+        airframe,
+        motors.speeds(),
+        motors.accels(),
+        thrust_scale,
+        &truth.omega_b,
+    );
+    let v_air_w = truth.v_w - wind_w;
+    let drag_w = -airframe.aero.translational_drag.component_mul(&v_air_w);
+    let w = truth.omega_b;
+    let friction_b = -airframe
+        .aero
+        .rotational_friction
+        .component_mul(&w.component_mul(&w.abs()));
+    (
+        truth.q_wb * rotors.force_b + drag_w,
+        rotors.torque_b + friction_b,
+    )
+}
