@@ -1,7 +1,18 @@
-//! Scenarios: the TOML a user writes, validated into typed parameters.
+//! Scenarios: the TOML a user writes, validated into typed parameters, built into a flight.
 
-/// A TOML error as a user-facing message: toml's own text already carries line, column and a
-/// caret under the offending span.
-pub fn toml_error_message(_text: &str, error: &toml::de::Error) -> String {
-    error.to_string()
+mod build;
+mod error;
+mod load;
+mod mismatch;
+mod schema;
+mod validate;
+
+pub use error::ScenarioError;
+pub use load::{describe_toml_error, load_scenario, parse_scenario, Scenario};
+pub use mismatch::apply as apply_mismatch;
+pub use schema::*;
+
+/// A TOML error as a user-facing message (line, column, caret, nearest valid key).
+pub fn toml_error_message(text: &str, error: &toml::de::Error) -> String {
+    describe_toml_error(text, error)
 }

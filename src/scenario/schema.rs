@@ -1,0 +1,209 @@
+//! The scenario file as serde sees it: one struct per TOML table, unknown keys rejected.
+//! Field-by-field documentation with units is in `scenarios/README.md`.
+
+use crate::actuation::MotorKind;
+use crate::control::ControllerSpec;
+use crate::plant::InitialState;
+use crate::reference::ReferenceSpec;
+use crate::sensors::SensorSpec;
+use crate::sim::{Fault, GroundPolicy};
+use crate::wind::WindSpec;
+use serde::{Deserialize, Serialize};
+
+/// A whole scenario file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Short name (default: the file stem).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Free text shown in the summary.
+    #[serde(default)]
+    pub description: String,
+    /// Flight duration, s.
+    pub duration_s: f64,
+    /// The flight's seed: sensors and wind draw from it.
+    #[serde(default)]
+    pub seed: u64,
+    /// Which airframe.
+    pub airframe: AirframeSection,
+    /// Physics settings.
+    #[serde(default)]
+    pub physics: PhysicsSection,
+    /// Rates of control, sensing and logging.
+    #[serde(default)]
+    pub rates: RatesSection,
+    /// Initial state.
+    #[serde(default)]
+    pub initial: InitialSection,
+    /// Rotor-speed model.
+    #[serde(default)]
+    pub motors: MotorKind,
+    /// The controller.
+    pub controller: ControllerSpec,
+    /// The reference.
+    pub reference: ReferenceSpec,
+    /// Sensor imperfections (default ideal).
+    #[serde(default)]
+    pub sensors: SensorSpec,
+    /// Wind terms, summed (`[[wind]]`).
+    #[serde(default)]
+    pub wind: Vec<WindSpec>,
+    /// Plant-only model mismatch.
+    #[serde(default)]
+    pub mismatch: Mismatch,
+    /// Timed faults (`[[fault]]`).
+    #[serde(default)]
+    pub fault: Vec<Fault>,
+    /// What to write.
+    #[serde(default)]
+    pub outputs: OutputsSection,
+}
+
+/// `[airframe]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AirframeSection {
+    /// URDF path, relative to the scenario file.
+    pub model: String,
+    /// Sidecar TOML naming rotor links and coefficients for a URDF without `<quadlab>`,
+    /// relative to the scenario file.
+    #[serde(default)]
+    pub sidecar: Option<String>,
+}
+
+/// `[physics]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PhysicsSection {
+    /// Physics rate, Hz.
+    pub rate_hz: f64,
+    /// Gravity, m/s².
+    pub gravity: f64,
+    /// `none`, `allowed` (stand, take off, land) or `crash` (touching ends the flight).
+    pub ground: GroundPolicy,
+    /// Leaving a sphere of this radius about the origin ends the flight, m.
+    pub envelope_radius_m: f64,
+}
+
+impl Default for PhysicsSection {
+    fn default() -> Self {
+        PhysicsSection {
+            rate_hz: 1000.0,
+            gravity: crate::STANDARD_GRAVITY,
+            ground: GroundPolicy::None,
+            envelope_radius_m: 100.0,
+        }
+    }
+}
+
+/// `[rates]`: each must divide the physics rate. Default: all at the physics rate.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RatesSection {
+    /// Controller rate, Hz.
+    pub control_hz: Option<f64>,
+    /// Sensor rate, Hz.
+    pub sensor_hz: Option<f64>,
+    /// Log rate, Hz.
+    pub log_hz: Option<f64>,
+}
+
+/// `[initial]`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InitialSection {
+    /// Position, world, m.
+    pub position: [f64; 3],
+    /// Velocity, world, m/s.
+    pub velocity: [f64; 3],
+    /// ZYX Euler angles `[φ, θ, ψ]`, rad.
+    pub attitude: [f64; 3],
+    /// Body rates, rad/s.
+    pub body_rates: [f64; 3],
+    /// Rotor speed at t = 0, rad/s (default: hover speed; 0 for a start on the ground).
+    pub rotor_speed: Option<f64>,
+}
+
+impl InitialSection {
+    /// The body part.
+    pub fn body(&self) -> InitialState {
+        InitialState {
+            position: self.position,
+            velocity: self.velocity,
+            attitude: self.attitude,
+            body_rates: self.body_rates,
+        }
+    }
+}
+
+/// `[mismatch]`: applied to the plant's airframe only; the controller keeps the nominal one.
+/// Factors multiply, offsets add. All default to "no mismatch".
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Mismatch {
+    /// Mass factor.
+    pub mass: f64,
+    /// Inertia factors per body axis.
+    pub inertia: [f64; 3],
+    /// Arm-length factor (rotor positions scaled in the body xy plane).
+    pub arm: f64,
+    /// Centre-of-mass offset, body frame, m (moves the CoM relative to the rotors).
+    pub com_offset_m: [f64; 3],
+    /// Lift coefficient factor.
+    pub lift_b: f64,
+    /// Drag coefficient factor.
+    pub drag_d: f64,
+    /// Rotor inertia factor.
+    pub rotor_inertia: f64,
+    /// Motor β0 factor.
+    pub motor_beta0: f64,
+    /// Motor β1 factor.
+    pub motor_beta1: f64,
+    /// Motor β2 factor.
+    pub motor_beta2: f64,
+    /// Motor gain b_m factor.
+    pub motor_gain: f64,
+    /// Translational drag factor.
+    pub translational_drag: f64,
+    /// Rotational friction factor.
+    pub rotational_friction: f64,
+}
+
+impl Default for Mismatch {
+    fn default() -> Self {
+        Mismatch {
+            mass: 1.0,
+            inertia: [1.0; 3],
+            arm: 1.0,
+            com_offset_m: [0.0; 3],
+            lift_b: 1.0,
+            drag_d: 1.0,
+            rotor_inertia: 1.0,
+            motor_beta0: 1.0,
+            motor_beta1: 1.0,
+            motor_beta2: 1.0,
+            motor_gain: 1.0,
+            translational_drag: 1.0,
+            rotational_friction: 1.0,
+        }
+    }
+}
+
+/// `[outputs]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputsSection {
+    /// Output directory, relative to the working directory (default `runs/<name>`).
+    pub dir: Option<String>,
+    /// Write `timeseries.csv`.
+    pub csv: bool,
+    /// rerun: `off`, `save`, `spawn`, `connect` or `connect=ADDR`.
+    pub rerun: String,
+}
+
+impl Default for OutputsSection {
+    fn default() -> Self {
+        OutputsSection { dir: None, csv: true, rerun: "save".into() }
+    }
+}
