@@ -4,9 +4,9 @@
 //! z up, m/s). The plant computes rotor and body drag on the air-relative velocity `v_w − wind`,
 //! so a wind of +5 m/s along x pushes a hovering vehicle towards +x.
 //!
-//! Terms: [`Constant`] mean wind, [`OneMinusCosine`] discrete gusts, `Dryden` turbulence
+//! Terms: [`Constant`] mean wind, [`OneMinusCosine`] discrete gusts, [`Dryden`] turbulence
 //! (MIL-F-8785C low-altitude form) and [`Sinusoid`]; a [`WindSum`] adds any number of them. A
-//! scenario lists terms as `[[wind]]` tables (`WindSpec`) and `build_wind` turns them into a
+//! scenario lists terms as `[[wind]]` tables ([`WindSpec`]) and [`build_wind`] turns them into a
 //! `WindSum`, giving each stochastic term its own seed from [`derive_seed`].
 //!
 //! ```toml
@@ -20,19 +20,27 @@
 //! ```
 
 mod constant;
+mod dryden;
 mod gust;
+mod shaping;
 mod sinusoid;
+mod spec;
 
 pub use constant::Constant;
+pub use dryden::{
+    mil_f_8785c_low_altitude, Dryden, DrydenIntensities, DrydenParameters, DRYDEN_MAX_ALTITUDE_M,
+    DRYDEN_MIN_AIRSPEED_MPS, DRYDEN_MIN_ALTITUDE_M,
+};
 pub use gust::OneMinusCosine;
 pub use sinusoid::Sinusoid;
+pub use spec::{build_wind, wind_warnings, WindError, WindSpec};
 
 use nalgebra::Vector3;
 use std::fmt;
 
 /// A source of world-frame wind velocity.
 ///
-/// `velocity` takes `&mut self` because turbulence is a *filtered random process*: a `Dryden`
+/// `velocity` takes `&mut self` because turbulence is a *filtered random process*: a [`Dryden`]
 /// term owns shaping-filter states and a seeded RNG, and each call moves them forward to the
 /// requested time. Deterministic terms simply ignore the mutability. Keeping the state inside the
 /// term (rather than in a shared RNG passed in) means adding or removing one wind term does not

@@ -14,7 +14,8 @@ use std::f64::consts::TAU;
 pub struct Sinusoid {
     /// Peak air velocity, world frame, m/s.
     pub amplitude_w: Vector3<f64>,
-    /// Frequency, Hz. Must stay below the physics Nyquist frequency.
+    /// Frequency, Hz. Must stay below the physics Nyquist frequency (checked by
+    /// [`build_wind`](super::build_wind)).
     pub frequency_hz: f64,
     /// Phase at `t = 0`, rad (0 → the wind starts at zero and rises).
     #[serde(default)]
