@@ -29,6 +29,7 @@ pub mod plant;
 pub mod reference;
 pub mod report;
 pub mod rng;
+pub mod runner;
 pub mod scenario;
 pub mod sensors;
 pub mod sim;

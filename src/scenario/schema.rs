@@ -7,6 +7,7 @@ use crate::plant::InitialState;
 use crate::reference::ReferenceSpec;
 use crate::sensors::SensorSpec;
 use crate::sim::{Fault, GroundPolicy};
+use crate::telemetry::{RerunMode, DEFAULT_RECORDING_FILE};
 use crate::wind::WindSpec;
 use serde::{Deserialize, Serialize};
 
@@ -198,12 +199,12 @@ pub struct OutputsSection {
     pub dir: Option<String>,
     /// Write `timeseries.csv`.
     pub csv: bool,
-    /// rerun: `off`, `save`, `spawn`, `connect` or `connect=ADDR`.
-    pub rerun: String,
+    /// rerun: `off`, `save`, `save=PATH`, `spawn`, `connect` or `connect=ADDR`.
+    pub rerun: RerunMode,
 }
 
 impl Default for OutputsSection {
     fn default() -> Self {
-        OutputsSection { dir: None, csv: true, rerun: "save".into() }
+        OutputsSection { dir: None, csv: true, rerun: RerunMode::Save(DEFAULT_RECORDING_FILE.into()) }
     }
 }

@@ -116,7 +116,6 @@ pub fn validate(file: ScenarioFile, path: &Path) -> Result<Scenario, ScenarioErr
             FaultKind::SensorNan => {}
         }
     }
-    crate::telemetry::parse_rerun_mode(&file.outputs.rerun).map_err(|e| invalid("outputs.rerun", e))?;
     if let Some(w) = file.initial.rotor_speed {
         non_negative("initial.rotor_speed", w)?;
     }

@@ -1,0 +1,120 @@
+//! Running one scenario to a run directory: recorders, metrics, `summary.json`, the summary
+//! table. The CLI's `run` and the campaign runner both go through here.
+
+mod progress;
+mod summary;
+
+pub use summary::{format_summary_table, RunSummary};
+
+use crate::metrics::{FlightMetrics, MetricsOptions};
+use crate::reference::ReferenceSpec;
+use crate::scenario::Scenario;
+use crate::sim::fly;
+use crate::telemetry::{CsvRecorder, FlightLog, MemoryRecorder, Recorder, RerunMode, TelemetryError};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How to run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Run directory: everything is written here and nowhere else.
+    pub out_dir: PathBuf,
+    /// Write `timeseries.csv`.
+    pub csv: bool,
+    /// Where the rerun recording goes (empty or `[Off]`: nowhere).
+    pub rerun: Vec<RerunMode>,
+    /// Draw a progress bar (only when stderr is a terminal).
+    pub progress: bool,
+    /// Seed to fly with (default: the scenario's).
+    pub seed: Option<u64>,
+}
+
+/// A run that could not produce its outputs.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// A file could not be written.
+    #[error("{0}")]
+    Telemetry(#[from] TelemetryError),
+    /// The run directory could not be created or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// Path.
+        path: PathBuf,
+        /// Cause.
+        source: std::io::Error,
+    },
+    /// Something inside quadlab went wrong (a bug).
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+/// One finished run: the summary and the in-memory log (for reports and tests).
+pub struct RunOutput {
+    /// What `summary.json` holds.
+    pub summary: RunSummary,
+    /// Every logged step.
+    pub log: FlightLog,
+}
+
+/// How to read the metrics of a scenario: step references get settling and overshoot; others
+/// have their RMS window start after 5 s (the helix's initial transient), or at 0 for short
+/// flights.
+pub fn metrics_options(scenario: &Scenario) -> MetricsOptions {
+    let mut opts = match &scenario.file.reference {
+        ReferenceSpec::Step(step) => MetricsOptions::step(step.start_time_s),
+        _ if scenario.file.duration_s > 10.0 => MetricsOptions::tracking(5.0),
+        _ => MetricsOptions::tracking(0.0),
+    };
+    opts.voltage_min = scenario.airframe.motor.voltage_min;
+    opts.voltage_max = scenario.airframe.motor.voltage_max;
+    opts
+}
+
+/// Flies `scenario` and writes its outputs into `opts.out_dir`.
+pub fn run_scenario(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RunError> {
+    std::fs::create_dir_all(&opts.out_dir).map_err(|source| RunError::Io { path: opts.out_dir.clone(), source })?;
+    let seed = opts.seed.unwrap_or(scenario.file.seed);
+    let setup = scenario.flight(seed).map_err(RunError::Internal)?;
+    let mut memory = MemoryRecorder::new();
+    let mut csv = opts.csv.then(|| CsvRecorder::new(opts.out_dir.join("timeseries.csv")));
+    let mut progress = progress::ProgressRecorder::new(opts.progress, scenario.file.duration_s);
+    #[cfg(feature = "rerun")]
+    let mut rerun = rerun_recorder(&opts.rerun, &opts.out_dir)?;
+    #[cfg(not(feature = "rerun"))]
+    if opts.rerun.iter().any(|m| *m != RerunMode::Off) {
+        eprintln!("warning: this quadlab was built without the `rerun` feature; no recording is made");
+    }
+    let mut recorders: Vec<&mut dyn Recorder> = vec![&mut memory, &mut progress];
+    if let Some(c) = csv.as_mut() {
+        recorders.push(c);
+    }
+    #[cfg(feature = "rerun")]
+    if let Some(r) = rerun.as_mut() {
+        recorders.push(r);
+    }
+    let started = Instant::now();
+    let result = fly(setup, &mut recorders)?;
+    let wall_time_s = started.elapsed().as_secs_f64();
+    drop(recorders);
+    let log = memory.into_log();
+    let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario)).map_err(|e| RunError::Internal(e.to_string()))?;
+    let summary = RunSummary::new(scenario, seed, result, metrics, wall_time_s);
+    write_summary(&summary, &opts.out_dir.join("summary.json"))?;
+    Ok(RunOutput { summary, log })
+}
+
+#[cfg(feature = "rerun")]
+fn rerun_recorder(modes: &[RerunMode], dir: &Path) -> Result<Option<crate::telemetry::RerunRecorder>, RunError> {
+    let modes: Vec<RerunMode> = modes.iter().filter(|m| **m != RerunMode::Off).map(|m| m.resolved_in(dir)).collect();
+    if modes.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(crate::telemetry::RerunRecorder::new(&modes)?))
+}
+
+/// Writes `summary.json` (pretty, with a trailing newline).
+pub fn write_summary(summary: &RunSummary, path: &Path) -> Result<(), RunError> {
+    let mut text = serde_json::to_string_pretty(summary).map_err(|e| RunError::Internal(e.to_string()))?;
+    text.push('\n');
+    std::fs::write(path, text).map_err(|source| RunError::Io { path: path.to_path_buf(), source })
+}
