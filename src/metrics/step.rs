@@ -1,7 +1,7 @@
 //! Step response: settling time, overshoot, final error.
 
 use super::series::Series;
-use super::tracking::mean;
+use super::tracking::{max_or_nan, mean};
 use serde::{Deserialize, Serialize};
 
 /// The settling band used unless a scenario says otherwise: ±2 % of the step size.
@@ -79,14 +79,7 @@ pub fn overshoot_percent(y: Series<'_>, step: &Step) -> Option<f64> {
         .x()
         .iter()
         .map(|v| direction * (v - step.target));
-    // Propagate NaN (f64::max would drop it).
-    let peak = beyond.reduce(|m, v| {
-        if m.is_nan() || v.is_nan() {
-            f64::NAN
-        } else {
-            m.max(v)
-        }
-    })?;
+    let peak = max_or_nan(beyond)?;
     let past_target = if peak.is_nan() { peak } else { peak.max(0.0) };
     Some(100.0 * past_target / size.abs())
 }

@@ -49,8 +49,13 @@ pub fn rms(e: &[f64]) -> Option<f64> {
 
 /// Largest `|e_k|`, same unit as `e`; `None` when empty, NaN if any sample is NaN.
 pub fn max_abs(e: &[f64]) -> Option<f64> {
-    // f64::max would skip NaN and hide a diverged sample; propagate it instead.
-    e.iter().map(|v| v.abs()).reduce(|m, v| {
+    max_or_nan(e.iter().map(|v| v.abs()))
+}
+
+/// The largest value, NaN if any value is NaN; `None` when empty. `f64::max` would skip a NaN
+/// and hide a diverged sample.
+pub(super) fn max_or_nan(values: impl Iterator<Item = f64>) -> Option<f64> {
+    values.reduce(|m, v| {
         if m.is_nan() || v.is_nan() {
             f64::NAN
         } else {
