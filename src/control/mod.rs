@@ -6,6 +6,8 @@
 //! * [`BacksteppingSmc`]: the backstepping sliding-mode law (38) of Zeghlache et al. (2012), with
 //!   a sign reaching law ([`BacksteppingSmc::bsmc`]) or the five-rule fuzzy one
 //!   ([`BacksteppingSmc::fuzzy`]); the law is written once, the reaching law is a parameter.
+//! * [`Pid`]: a cascaded position/attitude PID baseline sharing the thrust/attitude split.
+//! * [`ControllerSpec`]: the serde shape of a scenario's `[controller]` table.
 
 mod desired;
 mod error;
@@ -13,9 +15,13 @@ mod fuzzy;
 mod law;
 mod model;
 mod params;
+mod pid;
 mod reaching;
+mod spec;
 mod thrust;
 
+#[cfg(test)]
+mod flight_tests;
 #[cfg(test)]
 mod testkit;
 
@@ -30,7 +36,9 @@ pub use params::{
     BsmcGains, BsmcParams, FuzzyBsmcGains, FuzzyBsmcParams, FuzzyChannelGains, FuzzyReading,
     GuardParams, PerChannel, SmcChannelGains,
 };
+pub use pid::{Pid, PidAxisGains, PidGains, PidParams};
 pub use reaching::{sign, ReachingLaw};
+pub use spec::ControllerSpec;
 pub use thrust::{thrust_and_attitude, ThrustAttitude};
 
 use crate::types::{Command, Reference, SensedState};
@@ -85,5 +93,6 @@ mod tests {
         fn assert_send<T: Send>() {}
         assert_send::<Box<dyn Controller>>();
         assert_send::<BacksteppingSmc>();
+        assert_send::<Pid>();
     }
 }
