@@ -93,9 +93,8 @@ pub fn validate(file: ScenarioFile, path: &Path) -> Result<Scenario, ScenarioErr
         .build(NominalModel::from_airframe(&airframe, file.physics.gravity))
         .map_err(|e| invalid("controller", e.to_string()))?;
     file.reference.build().map_err(|e| invalid("reference", e.to_string()))?;
-    let wind = crate::wind::build_wind(&file.wind, rates.dt(), file.seed)
-        .map_err(|e| invalid("wind", e.to_string()))?;
-    warnings.extend(wind.warnings(file.duration_s));
+    crate::wind::build_wind(&file.wind, rates.dt(), file.seed).map_err(|e| invalid("wind", e.to_string()))?;
+    warnings.extend(crate::wind::wind_warnings(&file.wind, file.duration_s, rates.dt()));
 
     let n = airframe.rotors.len();
     for (i, f) in file.fault.iter().enumerate() {
