@@ -1,0 +1,193 @@
+//! Every entity path quadlab logs, in one place.
+//!
+//! The rerun recorder, its viewer blueprint and the readback tests all take their paths from
+//! here, so a rename cannot leave one of them looking at an entity nobody writes. The module
+//! does not depend on the rerun SDK: other sinks and tests may use the same names without the
+//! `rerun` feature.
+//!
+//! Layout: `world/…` holds the 3D scene (the body transform on [`QUAD`], with the airframe
+//! geometry and rotor arrows as its children so they move with it); `plots/<group>/<signal>`
+//! holds one scalar series per entity, grouped like the figures of Zeghlache et al. (2012);
+//! [`EVENTS`] holds the text log. Rotors are numbered from 1 in paths and labels, as in the
+//! paper (ω₁ … ω₄), and in the airframe's rotor order.
+
+/// Root of the 3D scene; carries the view coordinates (z up).
+pub const WORLD: &str = "world";
+/// The vehicle: its `Transform3D` is the true pose (centre of mass position, body → world).
+pub const QUAD: &str = "world/quad";
+/// Collision boxes of the airframe, body frame.
+pub const QUAD_BOXES: &str = "world/quad/body/boxes";
+/// Collision cylinders of the airframe, body frame.
+pub const QUAD_CYLINDERS: &str = "world/quad/body/cylinders";
+/// Collision spheres of the airframe, body frame.
+pub const QUAD_SPHERES: &str = "world/quad/body/spheres";
+/// Collision capsules of the airframe, body frame.
+pub const QUAD_CAPSULES: &str = "world/quad/body/capsules";
+/// The flown path: one finished strip per segment below it, plus [`TRAIL_HEAD`].
+pub const TRAIL: &str = "world/trail";
+/// The part of the trail flown since the last finished segment; it ends at the vehicle.
+pub const TRAIL_HEAD: &str = "world/trail/head";
+/// The wanted path over the whole flight, drawn once.
+pub const REFERENCE_PATH: &str = "world/reference_path";
+/// The wanted position at the current time.
+pub const REFERENCE_POINT: &str = "world/reference";
+/// The ground plane at z = 0 (only when the flight has one).
+pub const GROUND: &str = "world/ground";
+/// A 1 m grid on the ground, for a sense of scale and speed.
+pub const GROUND_GRID: &str = "world/ground/grid";
+/// Wind (air velocity) arrow drawn at the vehicle.
+pub const WIND_ARROW: &str = "world/wind";
+/// Text log: flight start, injected events, contact changes, the outcome.
+pub const EVENTS: &str = "events";
+
+/// Root of all scalar plots.
+pub const PLOTS: &str = "plots";
+/// Positions x, y, z: true, reference and sensed.
+pub const PLOTS_POSITION: &str = "plots/position";
+/// Angles φ, θ, ψ: true, wanted and sensed.
+pub const PLOTS_ANGLES: &str = "plots/angles";
+/// The control inputs U1 … U4.
+pub const PLOTS_CONTROL: &str = "plots/control";
+/// Rotor speeds, actual and wanted.
+pub const PLOTS_ROTOR_SPEED: &str = "plots/rotor_speed";
+/// Motor voltages.
+pub const PLOTS_VOLTAGE: &str = "plots/voltage";
+/// The six sliding surfaces of the backstepping sliding-mode controllers.
+pub const PLOTS_SURFACE: &str = "plots/surface";
+/// Wind components at the vehicle.
+pub const PLOTS_WIND: &str = "plots/wind";
+
+/// Entity of a rotor (1-based), child of [`QUAD`].
+pub fn rotor(i: usize) -> String {
+    format!("{QUAD}/rotor_{i}")
+}
+
+/// Rotor disc (drawn once, coloured by spin direction) of rotor `i` (1-based).
+pub fn rotor_disc(i: usize) -> String {
+    format!("{QUAD}/rotor_{i}/disc")
+}
+
+/// Thrust arrow of rotor `i` (1-based), body frame, along the rotor axis.
+pub fn rotor_thrust(i: usize) -> String {
+    format!("{QUAD}/rotor_{i}/thrust")
+}
+
+/// Finished trail segment number `k` (0-based). Zero-padded so the viewer sorts them in order.
+pub fn trail_segment(k: usize) -> String {
+    format!("{TRAIL}/s{k:05}")
+}
+
+/// Position axis names, in `p_w` order.
+pub const AXES: [&str; 3] = ["x", "y", "z"];
+/// Angle names, in `euler` order `[φ, θ, ψ]`.
+pub const ANGLES: [&str; 3] = ["phi", "theta", "psi"];
+/// Sliding surface names, in `ControlDiagnostics::surfaces` order.
+pub const SURFACES: [&str; 6] = ["s_phi", "s_theta", "s_psi", "s_x", "s_y", "s_z"];
+
+/// True position along `axis` (`"x"`, `"y"` or `"z"`), m.
+pub fn position(axis: &str) -> String {
+    format!("{PLOTS_POSITION}/{axis}")
+}
+
+/// Reference position along `axis`, m.
+pub fn position_ref(axis: &str) -> String {
+    format!("{PLOTS_POSITION}/{axis}_ref")
+}
+
+/// Sensed position along `axis` (what the controller saw), m.
+pub fn position_sensed(axis: &str) -> String {
+    format!("{PLOTS_POSITION}/{axis}_sensed")
+}
+
+/// True angle (`"phi"`, `"theta"` or `"psi"`), rad.
+pub fn angle(name: &str) -> String {
+    format!("{PLOTS_ANGLES}/{name}")
+}
+
+/// Wanted angle: `phi_d`, `theta_d` (from the position loop) or `psi_ref` (the reference yaw).
+pub fn angle_wanted(name: &str) -> String {
+    if name == "psi" {
+        format!("{PLOTS_ANGLES}/psi_ref")
+    } else {
+        format!("{PLOTS_ANGLES}/{name}_d")
+    }
+}
+
+/// Sensed angle, rad.
+pub fn angle_sensed(name: &str) -> String {
+    format!("{PLOTS_ANGLES}/{name}_sensed")
+}
+
+/// Control input `U{i}` (1-based, 1 … 4).
+pub fn control(i: usize) -> String {
+    format!("{PLOTS_CONTROL}/u{i}")
+}
+
+/// Actual speed of rotor `i` (1-based), rad/s.
+pub fn rotor_speed(i: usize) -> String {
+    format!("{PLOTS_ROTOR_SPEED}/omega_{i}")
+}
+
+/// Speed the mixer asked of rotor `i` (1-based), rad/s.
+pub fn rotor_speed_wanted(i: usize) -> String {
+    format!("{PLOTS_ROTOR_SPEED}/omega_{i}_wanted")
+}
+
+/// Voltage of motor `i` (1-based), V.
+pub fn voltage(i: usize) -> String {
+    format!("{PLOTS_VOLTAGE}/v_{i}")
+}
+
+/// Sliding surface `name` (one of [`SURFACES`]).
+pub fn surface(name: &str) -> String {
+    format!("{PLOTS_SURFACE}/{name}")
+}
+
+/// Wind component along `axis`, m/s.
+pub fn wind(axis: &str) -> String {
+    format!("{PLOTS_WIND}/w{axis}")
+}
+
+/// Every scalar series a flight with `n_rotors` rotors logs, in a stable order. The readback
+/// test asserts each of these exists with one row per logged step.
+pub fn scalar_series(n_rotors: usize) -> Vec<String> {
+    let mut v = Vec::new();
+    for a in AXES {
+        v.extend([position(a), position_ref(a), position_sensed(a)]);
+    }
+    for a in ANGLES {
+        v.extend([angle(a), angle_wanted(a), angle_sensed(a)]);
+    }
+    v.extend((1..=4).map(control));
+    for i in 1..=n_rotors {
+        v.extend([rotor_speed(i), rotor_speed_wanted(i), voltage(i)]);
+    }
+    v.extend(SURFACES.iter().map(|s| surface(s)));
+    v.extend(AXES.iter().map(|a| wind(a)));
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_paths_are_unique_and_under_plots() {
+        let all = scalar_series(4);
+        let mut sorted = all.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), all.len(), "duplicate entity path");
+        assert!(all.iter().all(|p| p.starts_with("plots/")));
+        assert_eq!(position("x"), "plots/position/x");
+        assert_eq!(position_ref("x"), "plots/position/x_ref");
+        assert_eq!(angle_wanted("psi"), "plots/angles/psi_ref");
+        assert_eq!(rotor_thrust(1), "world/quad/rotor_1/thrust");
+    }
+
+    #[test]
+    fn trail_segments_sort_in_flight_order() {
+        assert!(trail_segment(9) < trail_segment(10));
+        assert!(trail_segment(99_999).starts_with(TRAIL));
+    }
+}
