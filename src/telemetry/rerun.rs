@@ -1,0 +1,417 @@
+//! The rerun recorder: a flight as a scrubbable 3D scene with its signals plotted beside it.
+//!
+//! [`RerunRecorder`] streams every logged step to any mix of destinations ([`RerunMode`]):
+//! an `.rrd` file, a viewer it spawns, a viewer at an address. All of them hang off one
+//! `RecordingStream` through the SDK's multi-sink, so `save` + `spawn` costs one encoding.
+//! A viewer that cannot be reached is reported once on stderr and left out; the flight goes
+//! on and a requested file is still written.
+//!
+//! # What is logged
+//!
+//! On the `sim_time` duration timeline (the SDK's wall-clock `log_time` and `log_tick`
+//! timelines are turned off, so a recording depends on the flight only), with entity paths
+//! from [`paths`](super::paths):
+//!
+//! * once, at [`Recorder::begin`]: z-up view coordinates; the airframe's collision shapes
+//!   and rotor discs (green CCW, red CW) as children of [`paths::QUAD`](super::paths::QUAD),
+//!   so they move with its transform; the reference path; the ground with a 1 m grid; the
+//!   names, units and colours of every plotted series; the viewer layout (see below).
+//! * every record: the body transform (`p_w`, `q_wb`); each rotor's thrust arrow in the body
+//!   frame (only its vector: origin and colour are static); the wind arrow at the vehicle;
+//!   the current reference point; the trail; one scalar per signal (positions vs reference
+//!   and sensed, angles vs wanted and sensed, U1…U4, rotor speeds actual/wanted, voltages,
+//!   the six sliding surfaces, wind).
+//! * events and the outcome as a text log on [`paths::EVENTS`](super::paths::EVENTS), plus
+//!   ground contact starting and ending.
+//!
+//! The trail is cut into finished segments of [`RerunParameters::trail_segment_len`] points,
+//! each logged once on its own entity, plus a short head that ends at the vehicle. Scrubbing
+//! back hides the segments not yet flown, and no step re-sends the history.
+//!
+//! # Layout
+//!
+//! A blueprint built with the SDK (3D view and event log on the left; tabs of plots —
+//! positions, angles, controls, rotor speeds, voltages, sliding surfaces, wind — on the right)
+//! travels in the same stream, so `rerun recording.rrd` opens with it.
+
+mod blueprint;
+mod scene;
+mod series;
+mod sinks;
+
+use super::{FlightInfo, Recorder, RerunMode, StepRecord, TelemetryError};
+use crate::outcome::Outcome;
+use ::rerun::{
+    Arrows3D, EntityPath, LineStrip3D, LineStrips3D, Points3D, RecordingStream,
+    RecordingStreamBuilder, Scalars, SeriesLines, TextLog, TimelineName, Transform3D,
+};
+use nalgebra::{UnitQuaternion, Vector3};
+use series::Signal;
+
+/// Application id of quadlab recordings; the viewer keys remembered layouts on it.
+pub const APPLICATION_ID: &str = "quadlab";
+
+/// How the recording draws a flight. Plain numbers; the defaults suit a ~0.5 m quadrotor.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RerunParameters {
+    /// Length of a thrust arrow per newton of thrust, m/N.
+    pub thrust_scale_m_per_n: f64,
+    /// Length of the wind arrow per m/s of wind, m/(m/s).
+    pub wind_scale_s: f64,
+    /// Points per finished trail segment (at least 2).
+    pub trail_segment_len: usize,
+    /// Line radius of the trail, m.
+    pub trail_radius_m: f64,
+    /// How long to wait for a viewer at an address to accept the stream, s.
+    pub connect_timeout_s: f64,
+    /// How long to wait for a spawned viewer to start listening, s.
+    pub spawn_timeout_s: f64,
+}
+
+impl Default for RerunParameters {
+    fn default() -> Self {
+        Self {
+            thrust_scale_m_per_n: 0.05,
+            wind_scale_s: 0.1,
+            trail_segment_len: 200,
+            trail_radius_m: 0.008,
+            connect_timeout_s: 2.0,
+            spawn_timeout_s: 15.0,
+        }
+    }
+}
+
+/// A [`Recorder`] writing to rerun (file and/or live viewers).
+pub struct RerunRecorder {
+    params: RerunParameters,
+    live: Vec<RerunMode>,
+    state: State,
+}
+
+enum State {
+    /// Destinations open, stream not yet built (it needs the flight's name and geometry).
+    Ready(Vec<Box<dyn ::rerun::sink::LogSink>>),
+    /// Flying (or nowhere to send anything: `None`).
+    Flying(Option<Box<Flight>>),
+    /// `finish` was called.
+    Done,
+}
+
+/// Everything needed per step, resolved once at `begin` so a step does no path parsing.
+struct Flight {
+    rec: RecordingStream,
+    timeline: TimelineName,
+    quad: EntityPath,
+    thrust: Vec<(EntityPath, Vector3<f64>)>,
+    wind: EntityPath,
+    reference: EntityPath,
+    trail_head: EntityPath,
+    events: EntityPath,
+    signals: Vec<(Signal, EntityPath)>,
+    trail: Vec<[f32; 3]>,
+    trail_segment: usize,
+    in_contact: Option<bool>,
+    last_t: f64,
+}
+
+impl RerunRecorder {
+    /// Opens the destinations in `modes` with default drawing parameters.
+    ///
+    /// `Off` entries are ignored (all `Off` or empty: a recorder that does nothing); duplicate
+    /// modes count once. Relative save paths are taken as given: resolve them against the run
+    /// directory first with [`RerunMode::resolved_in`].
+    ///
+    /// # Errors
+    /// A `.rrd` file that cannot be created, or a `connect=` address that is not one. An
+    /// unreachable viewer is *not* an error: it is reported once on stderr and left out
+    /// ([`Self::live_modes`] tells what is left).
+    pub fn new(modes: &[RerunMode]) -> Result<Self, TelemetryError> {
+        Self::with_parameters(modes, RerunParameters::default())
+    }
+
+    /// [`Self::new`] with explicit drawing and timeout parameters.
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn with_parameters(
+        modes: &[RerunMode],
+        params: RerunParameters,
+    ) -> Result<Self, TelemetryError> {
+        let d = sinks::open(modes, &params)?;
+        Ok(Self {
+            params,
+            live: d.live,
+            state: State::Ready(d.sinks),
+        })
+    }
+
+    /// A recorder that records nothing (rerun off).
+    pub fn disabled() -> Self {
+        Self {
+            params: RerunParameters::default(),
+            live: Vec::new(),
+            state: State::Ready(Vec::new()),
+        }
+    }
+
+    /// The destinations actually receiving the recording (requested minus unreachable).
+    pub fn live_modes(&self) -> &[RerunMode] {
+        &self.live
+    }
+
+    /// Whether anything is being recorded.
+    pub fn is_enabled(&self) -> bool {
+        !self.live.is_empty()
+    }
+
+    fn flight(&mut self) -> Result<Option<&mut Flight>, TelemetryError> {
+        match &mut self.state {
+            State::Flying(f) => Ok(f.as_deref_mut()),
+            State::Ready(_) => Err(TelemetryError::Other(
+                "rerun recorder used before begin()".into(),
+            )),
+            State::Done => Err(TelemetryError::Other(
+                "rerun recorder used after finish()".into(),
+            )),
+        }
+    }
+}
+
+fn sdk_err(e: impl std::fmt::Display) -> TelemetryError {
+    TelemetryError::Other(format!("rerun: {e}"))
+}
+
+/// Body/world vectors as the f32 triples rerun draws.
+pub(super) fn f3(v: &Vector3<f64>) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+/// A nalgebra rotation as rerun's (x, y, z, w) quaternion.
+pub(super) fn quat(q: &UnitQuaternion<f64>) -> ::rerun::Quaternion {
+    ::rerun::Quaternion::from_xyzw([q.i as f32, q.j as f32, q.k as f32, q.w as f32])
+}
+
+impl Recorder for RerunRecorder {
+    fn begin(&mut self, info: &FlightInfo<'_>) -> Result<(), TelemetryError> {
+        let sinks = match std::mem::replace(&mut self.state, State::Done) {
+            State::Ready(s) => s,
+            other => {
+                self.state = other;
+                return Err(TelemetryError::Other(
+                    "rerun recorder: begin() twice".into(),
+                ));
+            }
+        };
+        if sinks.is_empty() {
+            self.state = State::Flying(None);
+            return Ok(());
+        }
+        let rec = RecordingStreamBuilder::new(APPLICATION_ID)
+            .recording_name(info.name)
+            .with_blueprint(blueprint::layout())
+            .set_sinks(sinks)
+            .map_err(sdk_err)?;
+        rec.set_log_time_enabled(false);
+        rec.set_log_tick_enabled(false);
+        let timeline = TimelineName::from_static_str(blueprint::TIMELINE);
+        rec.set_duration_secs(timeline, 0.0);
+
+        scene::log_static(&rec, info, &self.params).map_err(sdk_err)?;
+        let n = info.airframe.rotors.len();
+        let signals: Vec<(Signal, EntityPath)> = Signal::all(n)
+            .into_iter()
+            .map(|s| (s, EntityPath::from(s.path())))
+            .collect();
+        for (s, path) in &signals {
+            let (color, width) = s.style();
+            rec.log_static(
+                path.clone(),
+                &SeriesLines::new()
+                    .with_names([s.label()])
+                    .with_colors([color])
+                    .with_widths([width]),
+            )
+            .map_err(sdk_err)?;
+        }
+        let seg = self.params.trail_segment_len.max(2);
+        self.params.trail_segment_len = seg;
+        let flight = Flight {
+            timeline,
+            quad: paths::QUAD.into(),
+            thrust: info
+                .airframe
+                .rotors
+                .iter()
+                .enumerate()
+                .map(|(i, r)| (EntityPath::from(paths::rotor_thrust(i + 1)), *r.axis_b))
+                .collect(),
+            wind: paths::WIND_ARROW.into(),
+            reference: paths::REFERENCE_POINT.into(),
+            trail_head: paths::TRAIL_HEAD.into(),
+            events: paths::EVENTS.into(),
+            signals,
+            trail: Vec::with_capacity(seg + 1),
+            trail_segment: 0,
+            in_contact: None,
+            last_t: 0.0,
+            rec,
+        };
+        let text = format!(
+            "flight {:?} begins: airframe {:?}, {} rotors, log rate {} Hz, {} s",
+            info.name, info.airframe.name, n, info.log_rate_hz, info.duration_s
+        );
+        flight
+            .rec
+            .log(
+                flight.events.clone(),
+                &TextLog::new(text).with_level("INFO"),
+            )
+            .map_err(sdk_err)?;
+        self.state = State::Flying(Some(Box::new(flight)));
+        Ok(())
+    }
+
+    fn record(&mut self, r: &StepRecord) -> Result<(), TelemetryError> {
+        let params = self.params.clone();
+        let Some(f) = self.flight()? else {
+            return Ok(());
+        };
+        f.step(r, &params).map_err(sdk_err)
+    }
+
+    fn event(&mut self, t: f64, text: &str) -> Result<(), TelemetryError> {
+        let Some(f) = self.flight()? else {
+            return Ok(());
+        };
+        f.rec.set_duration_secs(f.timeline, t);
+        f.rec
+            .log(f.events.clone(), &TextLog::new(text).with_level("INFO"))
+            .map_err(sdk_err)
+    }
+
+    fn finish(&mut self, outcome: &Outcome) -> Result<(), TelemetryError> {
+        let state = std::mem::replace(&mut self.state, State::Done);
+        let State::Flying(flight) = state else {
+            self.state = state;
+            return Err(TelemetryError::Other(
+                "rerun recorder: finish() without begin(), or twice".into(),
+            ));
+        };
+        let Some(f) = flight else {
+            return Ok(());
+        };
+        let t = match outcome {
+            Outcome::Completed => f.last_t,
+            Outcome::Diverged { t, .. }
+            | Outcome::Crashed { t, .. }
+            | Outcome::LeftEnvelope { t, .. } => *t,
+        };
+        let level = if outcome.is_completed() {
+            "INFO"
+        } else {
+            "ERROR"
+        };
+        f.rec.set_duration_secs(f.timeline, t);
+        f.rec
+            .log(
+                f.events.clone(),
+                &TextLog::new(format!("outcome: {outcome}")).with_level(level),
+            )
+            .map_err(sdk_err)?;
+        if let Err(e) = f.rec.flush_blocking() {
+            // A viewer closed mid-flight; files are still complete once the stream drops.
+            eprintln!("warning: rerun: not everything reached the viewer: {e}");
+        }
+        // Dropping the stream joins its sink thread, which writes the .rrd footer.
+        drop(f);
+        Ok(())
+    }
+}
+
+impl Flight {
+    fn step(
+        &mut self,
+        r: &StepRecord,
+        params: &RerunParameters,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        let rec = &self.rec;
+        rec.set_duration_secs(self.timeline, r.t);
+        self.last_t = r.t;
+
+        rec.log(
+            self.quad.clone(),
+            &Transform3D::from_translation_rotation(f3(&r.p_w), quat(&r.q_wb)),
+        )?;
+        for (i, (path, axis)) in self.thrust.iter().enumerate() {
+            if let Some(thrust) = r.thrusts.get(i) {
+                let v = axis * (thrust * params.thrust_scale_m_per_n);
+                rec.log(
+                    path.clone(),
+                    &Arrows3D::update_fields().with_vectors([f3(&v)]),
+                )?;
+            }
+        }
+        rec.log(
+            self.wind.clone(),
+            &Arrows3D::update_fields()
+                .with_origins([f3(&r.p_w)])
+                .with_vectors([f3(&(r.wind_w * params.wind_scale_s))]),
+        )?;
+        rec.log(
+            self.reference.clone(),
+            &Points3D::update_fields().with_positions([f3(&r.reference.p_w)]),
+        )?;
+
+        self.trail.push(f3(&r.p_w));
+        if self.trail.len() > params.trail_segment_len {
+            rec.log(
+                paths::trail_segment(self.trail_segment),
+                &LineStrips3D::new([LineStrip3D::from_iter(self.trail.iter().copied())])
+                    .with_colors([scene::trail_color()])
+                    .with_radii([params.trail_radius_m as f32]),
+            )?;
+            self.trail_segment += 1;
+            let last = self.trail[self.trail.len() - 1];
+            self.trail.clear();
+            self.trail.push(last);
+        }
+        rec.log(
+            self.trail_head.clone(),
+            &LineStrips3D::update_fields()
+                .with_strips([LineStrip3D::from_iter(self.trail.iter().copied())]),
+        )?;
+
+        for (signal, path) in &self.signals {
+            if let Some(v) = signal.value(r) {
+                rec.log(path.clone(), &Scalars::single(v))?;
+            }
+        }
+
+        if self.in_contact != Some(r.in_contact) {
+            // Only changes are news; the first record says nothing unless it starts on ground.
+            if self.in_contact.is_some() || r.in_contact {
+                let text = if r.in_contact {
+                    "ground contact"
+                } else {
+                    "left the ground"
+                };
+                rec.log(self.events.clone(), &TextLog::new(text).with_level("WARN"))?;
+            }
+            self.in_contact = Some(r.in_contact);
+        }
+        Ok(())
+    }
+}
+
+use super::paths;
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn default_address_matches_the_sdk() {
+        assert_eq!(
+            super::super::DEFAULT_CONNECT_URL,
+            ::rerun::DEFAULT_CONNECT_URL
+        );
+    }
+}

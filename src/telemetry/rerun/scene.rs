@@ -1,0 +1,239 @@
+//! The static part of the 3D scene, logged once at `begin`: airframe geometry, rotor discs,
+//! the reference path, the ground, and the styling of everything that moves.
+
+use super::{f3, quat, RerunParameters};
+use crate::airframe::{AirframeModel, CollisionGeometry, Spin};
+use crate::telemetry::{paths, FlightInfo};
+use ::rerun::{
+    Arrows3D, Boxes3D, Capsules3D, Color, Cylinders3D, Ellipsoids3D, FillMode, LineStrips3D,
+    Points3D, RecordingStream, RecordingStreamResult, Rgba32, TransformAxes3D, ViewCoordinates,
+};
+use nalgebra::{UnitQuaternion, Vector3};
+
+const BODY: Color = Color(Rgba32::from_unmultiplied_rgba(90, 110, 140, 255));
+const CCW: Color = Color(Rgba32::from_unmultiplied_rgba(60, 180, 90, 150));
+const CW: Color = Color(Rgba32::from_unmultiplied_rgba(210, 80, 60, 150));
+const THRUST: Color = Color(Rgba32::from_unmultiplied_rgba(255, 170, 0, 255));
+const WIND: Color = Color(Rgba32::from_unmultiplied_rgba(80, 170, 255, 255));
+const REFERENCE: Color = Color(Rgba32::from_unmultiplied_rgba(120, 120, 120, 255));
+const TRAIL: Color = Color(Rgba32::from_unmultiplied_rgba(230, 60, 200, 255));
+const GROUND: Color = Color(Rgba32::from_unmultiplied_rgba(70, 75, 70, 255));
+const GRID: Color = Color(Rgba32::from_unmultiplied_rgba(110, 115, 110, 255));
+
+/// Colour of a finished trail segment (the head uses the same, so the trail looks like one).
+pub(super) fn trail_color() -> Color {
+    TRAIL
+}
+
+/// Logs the whole static scene.
+pub(super) fn log_static(
+    rec: &RecordingStream,
+    info: &FlightInfo<'_>,
+    params: &RerunParameters,
+) -> RecordingStreamResult<()> {
+    rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
+    log_airframe(rec, info.airframe)?;
+    log_moving_styles(rec, info.airframe, params)?;
+    if info.reference_path.len() >= 2 {
+        let strip = info.reference_path.iter().map(f3);
+        rec.log_static(
+            paths::REFERENCE_PATH,
+            &LineStrips3D::new([::rerun::LineStrip3D::from_iter(strip)])
+                .with_colors([REFERENCE])
+                .with_radii([0.004]),
+        )?;
+    }
+    if info.ground {
+        log_ground(rec, info)?;
+    }
+    Ok(())
+}
+
+/// The collision primitives, grouped by kind into one entity each, under the body transform.
+fn log_airframe(rec: &RecordingStream, a: &AirframeModel) -> RecordingStreamResult<()> {
+    let (mut boxes, mut cyls, mut spheres, mut caps) = (vec![], vec![], vec![], vec![]);
+    for s in &a.collision {
+        let q = UnitQuaternion::from_euler_angles(s.rpy.x, s.rpy.y, s.rpy.z);
+        match &s.geometry {
+            CollisionGeometry::Box { size } => boxes.push((s, q, *size)),
+            CollisionGeometry::Cylinder { radius, length } => cyls.push((s, q, *radius, *length)),
+            CollisionGeometry::Sphere { radius } => spheres.push((s, *radius)),
+            CollisionGeometry::Capsule { radius, length } => {
+                // rerun's capsule runs from its origin along +z; URDF's is centred on it.
+                let start = s.p_b - q * Vector3::z() * (length / 2.0);
+                caps.push((s, q, *radius, *length, start));
+            }
+        }
+    }
+    if !boxes.is_empty() {
+        rec.log_static(
+            paths::QUAD_BOXES,
+            &Boxes3D::from_centers_and_sizes(
+                boxes.iter().map(|b| f3(&b.0.p_b)),
+                boxes.iter().map(|b| f3(&b.2)),
+            )
+            .with_quaternions(boxes.iter().map(|b| quat(&b.1)))
+            .with_labels(boxes.iter().map(|b| b.0.link.clone()))
+            .with_show_labels(false)
+            .with_fill_mode(FillMode::Solid)
+            .with_colors([BODY]),
+        )?;
+    }
+    if !cyls.is_empty() {
+        rec.log_static(
+            paths::QUAD_CYLINDERS,
+            &Cylinders3D::from_lengths_and_radii(
+                cyls.iter().map(|c| c.3 as f32),
+                cyls.iter().map(|c| c.2 as f32),
+            )
+            .with_centers(cyls.iter().map(|c| f3(&c.0.p_b)))
+            .with_quaternions(cyls.iter().map(|c| quat(&c.1)))
+            .with_labels(cyls.iter().map(|c| c.0.link.clone()))
+            .with_show_labels(false)
+            .with_fill_mode(FillMode::Solid)
+            .with_colors([BODY]),
+        )?;
+    }
+    if !spheres.is_empty() {
+        rec.log_static(
+            paths::QUAD_SPHERES,
+            &Ellipsoids3D::from_centers_and_radii(
+                spheres.iter().map(|s| f3(&s.0.p_b)),
+                spheres.iter().map(|s| s.1 as f32),
+            )
+            .with_labels(spheres.iter().map(|s| s.0.link.clone()))
+            .with_show_labels(false)
+            .with_fill_mode(FillMode::Solid)
+            .with_colors([BODY]),
+        )?;
+    }
+    if !caps.is_empty() {
+        rec.log_static(
+            paths::QUAD_CAPSULES,
+            &Capsules3D::from_lengths_and_radii(
+                caps.iter().map(|c| c.3 as f32),
+                caps.iter().map(|c| c.2 as f32),
+            )
+            .with_translations(caps.iter().map(|c| f3(&c.4)))
+            .with_quaternions(caps.iter().map(|c| quat(&c.1)))
+            .with_labels(caps.iter().map(|c| c.0.link.clone()))
+            .with_show_labels(false)
+            .with_fill_mode(FillMode::Solid)
+            .with_colors([BODY]),
+        )?;
+    }
+    // Body axes, so attitude reads even for a symmetric airframe.
+    rec.log_static(
+        paths::QUAD,
+        &TransformAxes3D::new((0.6 * a.arm_length()).max(0.05) as f32),
+    )?;
+    // The model has no propeller radius: the discs are drawn at 40 % of the arm, which keeps
+    // neighbouring discs apart on any symmetric airframe. They are illustrative only.
+    let disc_r = (0.4 * a.arm_length()).max(0.02) as f32;
+    for (i, r) in a.rotors.iter().enumerate() {
+        let q = UnitQuaternion::rotation_between(&Vector3::z(), &r.axis_b)
+            .unwrap_or_else(|| UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0));
+        let (color, dir) = match r.spin {
+            Spin::Ccw => (CCW, "ccw"),
+            Spin::Cw => (CW, "cw"),
+        };
+        rec.log_static(
+            paths::rotor_disc(i + 1),
+            &Cylinders3D::from_lengths_and_radii([0.004_f32], [disc_r])
+                .with_centers([f3(&r.p_b)])
+                .with_quaternions([quat(&q)])
+                .with_fill_mode(FillMode::Solid)
+                .with_colors([color])
+                .with_labels([format!("{} {dir}", i + 1)]),
+        )?;
+    }
+    Ok(())
+}
+
+/// Styling of the entities that are logged every step, logged once so that each step only
+/// carries the values that change.
+fn log_moving_styles(
+    rec: &RecordingStream,
+    a: &AirframeModel,
+    params: &RerunParameters,
+) -> RecordingStreamResult<()> {
+    let radius = (0.03 * a.arm_length()).clamp(0.002, 0.02) as f32;
+    for (i, r) in a.rotors.iter().enumerate() {
+        // The arrow starts at the hub: only its vector changes in flight.
+        rec.log_static(
+            paths::rotor_thrust(i + 1),
+            &Arrows3D::update_fields()
+                .with_origins([f3(&r.p_b)])
+                .with_colors([THRUST])
+                .with_radii([radius]),
+        )?;
+    }
+    rec.log_static(
+        paths::WIND_ARROW,
+        &Arrows3D::update_fields()
+            .with_colors([WIND])
+            .with_radii([radius]),
+    )?;
+    rec.log_static(
+        paths::REFERENCE_POINT,
+        &Points3D::update_fields()
+            .with_colors([REFERENCE])
+            .with_radii([(0.1 * a.arm_length()).max(0.01) as f32]),
+    )?;
+    rec.log_static(
+        paths::TRAIL_HEAD,
+        &LineStrips3D::update_fields()
+            .with_colors([TRAIL])
+            .with_radii([params.trail_radius_m as f32]),
+    )?;
+    Ok(())
+}
+
+/// A thin slab at z ≤ 0 plus a 1 m grid, sized to the reference path with a margin.
+fn log_ground(rec: &RecordingStream, info: &FlightInfo<'_>) -> RecordingStreamResult<()> {
+    let (mut lo, mut hi) = (Vector3::new(-2.0, -2.0, 0.0), Vector3::new(2.0, 2.0, 0.0));
+    for p in info
+        .reference_path
+        .iter()
+        .filter(|p| p.iter().all(|c| c.is_finite()))
+    {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    let (x0, x1) = ((lo.x - 2.0).floor(), (hi.x + 2.0).ceil());
+    let (y0, y1) = ((lo.y - 2.0).floor(), (hi.y + 2.0).ceil());
+    // A reference path far out (or not finite) must not make the grid explode: cap it.
+    let (x1, y1) = (x1.min(x0 + 200.0), y1.min(y0 + 200.0));
+    let thick = 0.01;
+    rec.log_static(
+        paths::GROUND,
+        &Boxes3D::from_centers_and_sizes(
+            [[
+                ((x0 + x1) / 2.0) as f32,
+                ((y0 + y1) / 2.0) as f32,
+                -thick / 2.0,
+            ]],
+            [[(x1 - x0) as f32, (y1 - y0) as f32, thick]],
+        )
+        .with_fill_mode(FillMode::Solid)
+        .with_colors([GROUND]),
+    )?;
+    let mut lines = Vec::new();
+    let mut x = x0;
+    while x <= x1 {
+        lines.push([[x as f32, y0 as f32, 0.001], [x as f32, y1 as f32, 0.001]]);
+        x += 1.0;
+    }
+    let mut y = y0;
+    while y <= y1 {
+        lines.push([[x0 as f32, y as f32, 0.001], [x1 as f32, y as f32, 0.001]]);
+        y += 1.0;
+    }
+    rec.log_static(
+        paths::GROUND_GRID,
+        &LineStrips3D::new(lines)
+            .with_colors([GRID])
+            .with_radii([0.003]),
+    )?;
+    Ok(())
+}
