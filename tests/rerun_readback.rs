@@ -1,0 +1,143 @@
+//! A recording made by `RerunRecorder`, read back with rerun's own Python reader, holds every
+//! entity, one row per logged step on `sim_time`, and the values that were recorded.
+//!
+//! Needs python3 with venv and (first run) PyPI: `tests/rerun/setup_venv.sh` installs
+//! rerun-sdk 0.36.3 into `<target>/rerun-venv`. CI runs this test; set `QUADLAB_SKIP_PYTHON=1`
+//! to skip it where Python is unavailable (it then says so loudly).
+//!
+//! Until the flight loop and the CSV recorder land, the flight is synthetic and the test
+//! writes the matching CSV itself.
+#![cfg(feature = "rerun")]
+
+#[path = "rerun/synthetic_flight.rs"]
+mod synthetic_flight;
+
+use quadlab::outcome::Outcome;
+use quadlab::telemetry::{paths, FlightInfo, Recorder, RerunMode, RerunRecorder, StepRecord};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const LOG_RATE_HZ: f64 = 50.0;
+const DURATION_S: f64 = 4.0;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The CSV the Python side compares against: `t` plus the columns of the future
+/// `timeseries.csv`, printed with Rust's shortest round-trip formatting.
+fn write_csv(path: &Path, records: &[StepRecord]) {
+    let mut s = String::from("t,x,y,z,phi,theta,psi,u1,u2,u3,u4,omega1,omega2,omega3,omega4\n");
+    for r in records {
+        let mut row = vec![
+            r.t, r.p_w.x, r.p_w.y, r.p_w.z, r.euler.x, r.euler.y, r.euler.z,
+        ];
+        row.extend(r.command.u);
+        row.extend(r.rotor_speeds.iter().copied());
+        let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
+        writeln!(s, "{}", cells.join(",")).unwrap();
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+#[test]
+fn python_reader_sees_every_series_with_the_recorded_values() {
+    if std::env::var("QUADLAB_SKIP_PYTHON").as_deref() == Ok("1") {
+        eprintln!(
+            "\n!!!!!!!!!! SKIPPED rerun Python readback: QUADLAB_SKIP_PYTHON=1 !!!!!!!!!!\n\
+             !!!!!!!!!! the .rrd written by RerunRecorder was NOT checked     !!!!!!!!!!\n"
+        );
+        return;
+    }
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let dir = tmp.join("rerun_readback");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let rrd = dir.join("recording.rrd");
+    let csv = dir.join("timeseries.csv");
+
+    let airframe = synthetic_flight::airframe();
+    let reference_path: Vec<_> = synthetic_flight::times(10.0, DURATION_S)
+        .into_iter()
+        .map(synthetic_flight::reference_position)
+        .collect();
+    let records: Vec<StepRecord> = synthetic_flight::times(LOG_RATE_HZ, DURATION_S)
+        .into_iter()
+        .map(synthetic_flight::record)
+        .collect();
+
+    let mut rec = RerunRecorder::new(&[RerunMode::Save(rrd.clone())]).unwrap();
+    assert_eq!(rec.live_modes(), [RerunMode::Save(rrd.clone())]);
+    rec.begin(&FlightInfo {
+        name: "synthetic readback",
+        airframe: &airframe,
+        physics_rate_hz: 1000.0,
+        log_rate_hz: LOG_RATE_HZ,
+        duration_s: DURATION_S,
+        reference_path: &reference_path,
+        ground: true,
+    })
+    .unwrap();
+    rec.event(1.0, "synthetic event at t = 1 s").unwrap();
+    for r in &records {
+        rec.record(r).unwrap();
+    }
+    rec.finish(&Outcome::Completed).unwrap();
+    write_csv(&csv, &records);
+
+    // The venv lives in the target dir (CARGO_TARGET_TMPDIR is <target>/tmp).
+    let target = tmp.parent().unwrap();
+    let setup = Command::new("bash")
+        .arg(repo().join("tests/rerun/setup_venv.sh"))
+        .env("CARGO_TARGET_DIR", target)
+        .output()
+        .expect("cannot run bash");
+    assert!(
+        setup.status.success(),
+        "setup_venv.sh failed:\n{}",
+        String::from_utf8_lossy(&setup.stderr)
+    );
+    let venv = String::from_utf8_lossy(&setup.stdout).trim().to_owned();
+
+    let mut entities = paths::scalar_series(airframe.rotors.len());
+    entities.extend(
+        [
+            paths::QUAD,
+            paths::QUAD_BOXES,
+            paths::QUAD_CYLINDERS,
+            paths::QUAD_SPHERES,
+            paths::QUAD_CAPSULES,
+            paths::TRAIL_HEAD,
+            paths::REFERENCE_PATH,
+            paths::REFERENCE_POINT,
+            paths::GROUND,
+            paths::GROUND_GRID,
+            paths::WIND_ARROW,
+            paths::EVENTS,
+        ]
+        .map(String::from),
+    );
+    entities.push(paths::trail_segment(0));
+    for i in 1..=airframe.rotors.len() {
+        entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
+    }
+
+    let out = Command::new(Path::new(&venv).join("bin/python"))
+        .arg(repo().join("tests/rerun/read_back.py"))
+        .arg(&rrd)
+        .arg(&csv)
+        .args(["--log-rate", &LOG_RATE_HZ.to_string()])
+        .args(["--duration", &DURATION_S.to_string()])
+        .args(["--paths", &entities.join(",")])
+        .output()
+        .expect("cannot run the venv's python");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    println!("{stdout}");
+    eprintln!("{stderr}");
+    assert!(
+        out.status.success(),
+        "read_back.py failed:\n{stdout}\n{stderr}"
+    );
+}
