@@ -32,7 +32,11 @@
 //!
 //! A blueprint built with the SDK (3D view and event log on the left; tabs of plots —
 //! positions, angles, controls, rotor speeds, voltages, sliding surfaces, wind — on the right)
-//! travels in the same stream, so `rerun recording.rrd` opens with it.
+//! travels in the same stream, so `rerun recording.rrd` opens with it. It is sent as the
+//! application's *default* layout, not forced active: a layout the user arranged in a live
+//! viewer survives the next flight, and `rerun recording.rrd my_layout.rbl` still wins.
+//! (The Rust SDK 0.36 blueprint API cannot set view properties such as the 3D camera; the
+//! first camera frames the whole scene — double-click the vehicle to close in.)
 
 mod blueprint;
 mod scene;
@@ -58,7 +62,9 @@ pub struct RerunParameters {
     pub thrust_scale_m_per_n: f64,
     /// Length of the wind arrow per m/s of wind, m/(m/s).
     pub wind_scale_s: f64,
-    /// Points per finished trail segment (at least 2).
+    /// Points per finished trail segment (at least 2). The head is re-sent each step, so a
+    /// step costs up to this many points and a flight `n / trail_segment_len` entities; 100
+    /// keeps both small (≈ 0.6 kB/step, one entity per second at 100 Hz).
     pub trail_segment_len: usize,
     /// Line radius of the trail, m.
     pub trail_radius_m: f64,
@@ -73,7 +79,7 @@ impl Default for RerunParameters {
         Self {
             thrust_scale_m_per_n: 0.05,
             wind_scale_s: 0.1,
-            trail_segment_len: 200,
+            trail_segment_len: 100,
             trail_radius_m: 0.008,
             connect_timeout_s: 2.0,
             spawn_timeout_s: 15.0,
@@ -208,7 +214,7 @@ impl Recorder for RerunRecorder {
         }
         let rec = RecordingStreamBuilder::new(APPLICATION_ID)
             .recording_name(info.name)
-            .with_blueprint(blueprint::layout())
+            .with_default_blueprint(blueprint::layout())
             .set_sinks(sinks)
             .map_err(sdk_err)?;
         rec.set_log_time_enabled(false);

@@ -2,8 +2,9 @@
 //! the figures of Zeghlache et al. (2012).
 //!
 //! It is built with the Rust SDK's blueprint API and sent through the same stream as the
-//! data, so a saved `.rrd` opens with this layout (`rerun recording.rrd`) and a live viewer
-//! switches to it on connect; no separate `.rbl` file has to travel with the recording.
+//! data, as the application's default layout: a saved `.rrd` opens with it
+//! (`rerun recording.rrd`), a live viewer uses it unless the user arranged their own, and no
+//! separate `.rbl` file has to travel with the recording.
 
 use crate::telemetry::paths;
 use ::rerun::blueprint::{

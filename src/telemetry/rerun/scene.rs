@@ -144,7 +144,8 @@ fn log_airframe(rec: &RecordingStream, a: &AirframeModel) -> RecordingStreamResu
                 .with_quaternions([quat(&q)])
                 .with_fill_mode(FillMode::Solid)
                 .with_colors([color])
-                .with_labels([format!("{} {dir}", i + 1)]),
+                .with_labels([format!("rotor {} {dir}", i + 1)])
+                .with_show_labels(false),
         )?;
     }
     Ok(())
@@ -191,7 +192,7 @@ fn log_moving_styles(
 
 /// A thin slab at z ≤ 0 plus a 1 m grid, sized to the reference path with a margin.
 fn log_ground(rec: &RecordingStream, info: &FlightInfo<'_>) -> RecordingStreamResult<()> {
-    let (mut lo, mut hi) = (Vector3::new(-2.0, -2.0, 0.0), Vector3::new(2.0, 2.0, 0.0));
+    let (mut lo, mut hi) = (Vector3::new(-1.0, -1.0, 0.0), Vector3::new(1.0, 1.0, 0.0));
     for p in info
         .reference_path
         .iter()
@@ -200,8 +201,10 @@ fn log_ground(rec: &RecordingStream, info: &FlightInfo<'_>) -> RecordingStreamRe
         lo = lo.inf(p);
         hi = hi.sup(p);
     }
-    let (x0, x1) = ((lo.x - 2.0).floor(), (hi.x + 2.0).ceil());
-    let (y0, y1) = ((lo.y - 2.0).floor(), (hi.y + 2.0).ceil());
+    // A 1 m margin: the viewer's first camera frames the whole scene, so a wide ground would
+    // leave the vehicle small.
+    let (x0, x1) = ((lo.x - 1.0).floor(), (hi.x + 1.0).ceil());
+    let (y0, y1) = ((lo.y - 1.0).floor(), (hi.y + 1.0).ceil());
     // A reference path far out (or not finite) must not make the grid explode: cap it.
     let (x1, y1) = (x1.min(x0 + 200.0), y1.min(y0 + 200.0));
     let thick = 0.01;

@@ -47,7 +47,10 @@ const ROTOR_COLORS: [(u8, u8, u8); 8] = [
     (200, 60, 120),
     (110, 110, 110),
 ];
-const REF_COLOR: (u8, u8, u8) = (60, 60, 60);
+/// Reference/wanted lines: light grey, readable on the viewer's dark background.
+const REF_COLOR: (u8, u8, u8) = (200, 200, 200);
+/// Sensed lines: one amber for all, thin, so noise and delay read against the truth.
+const SENSED_COLOR: (u8, u8, u8) = (255, 190, 60);
 
 impl Signal {
     /// Every signal of a flight with `n_rotors` rotors, in the order of
@@ -113,8 +116,8 @@ impl Signal {
         }
     }
 
-    /// Line colour and width: the truth bold in its axis colour, the reference dark, the
-    /// sensed value thin and light, so that the three read apart in one plot.
+    /// Line colour and width: the truth bold in its axis colour, the reference light grey,
+    /// the sensed value thin amber, so that the three read apart in one plot.
     pub fn style(self) -> (Color, f32) {
         use Signal::*;
         let rgb = |(r, g, b): (u8, u8, u8)| Color::from_rgb(r, g, b);
@@ -124,7 +127,7 @@ impl Signal {
         match self {
             Position(a) | Angle(a) | Wind(a) => (rgb(AXIS_COLORS[a]), 2.0),
             PositionRef(_) | AngleWanted(_) => (rgb(REF_COLOR), 1.5),
-            PositionSensed(a) | AngleSensed(a) => (light(AXIS_COLORS[a]), 1.0),
+            PositionSensed(_) | AngleSensed(_) => (rgb(SENSED_COLOR), 1.0),
             Control(i) => (rgb(ROTOR_COLORS[i]), 1.5),
             RotorSpeed(i) | Voltage(i) => (rgb(rotor(i)), 1.5),
             RotorSpeedWanted(i) => (light(rotor(i)), 1.0),

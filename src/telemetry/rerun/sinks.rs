@@ -81,7 +81,7 @@ fn warn_no_viewer(mode: &RerunMode, why: &str, all: &[RerunMode]) {
     } else {
         format!("flying on, still saving to {}", saving.join(", "))
     };
-    eprintln!("warning: rerun --rerun {mode}: {why}; {still}");
+    eprintln!("warning: rerun viewer ({mode}): {why}; {still}");
 }
 
 /// Starts `rerun` (or finds one already listening on the default port) and connects to it.
