@@ -43,7 +43,7 @@ mod scene;
 mod series;
 mod sinks;
 
-use super::{FlightInfo, Recorder, RerunMode, StepRecord, TelemetryError};
+use super::{paths, FlightInfo, Recorder, RerunMode, StepRecord, TelemetryError};
 use crate::outcome::Outcome;
 use ::rerun::{
     Arrows3D, EntityPath, LineStrip3D, LineStrips3D, Points3D, RecordingStream,
@@ -408,8 +408,6 @@ impl Flight {
         Ok(())
     }
 }
-
-use super::paths;
 
 #[cfg(test)]
 mod tests {
