@@ -70,7 +70,14 @@ fn bad_input(e: impl std::fmt::Display) -> ExitCode {
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        Command::Run { scenario, out, overrides, rerun, seed, no_progress } => {
+        Command::Run {
+            scenario,
+            out,
+            overrides,
+            rerun,
+            seed,
+            no_progress,
+        } => {
             let scenario = match load_scenario(&scenario, &overrides) {
                 Ok(s) => s,
                 Err(e) => return Ok(bad_input(e)),
@@ -78,15 +85,29 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             for w in &scenario.warnings {
                 eprintln!("warning: {w}");
             }
-            let rerun = if rerun.is_empty() { vec![scenario.file.outputs.rerun.clone()] } else { rerun };
+            let rerun = if rerun.is_empty() {
+                vec![scenario.file.outputs.rerun.clone()]
+            } else {
+                rerun
+            };
             let out_dir = out
                 .or_else(|| scenario.file.outputs.dir.clone().map(PathBuf::from))
                 .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
-            let opts = RunOptions { out_dir: out_dir.clone(), csv: scenario.file.outputs.csv, rerun, progress: !no_progress, seed };
+            let opts = RunOptions {
+                out_dir: out_dir.clone(),
+                csv: scenario.file.outputs.csv,
+                rerun,
+                progress: !no_progress,
+                seed,
+            };
             let output = run_scenario(&scenario, &opts)?;
             print!("{}", format_summary_table(&output.summary));
             println!("outputs    {}", out_dir.display());
-            Ok(if output.summary.outcome.is_completed() { ExitCode::SUCCESS } else { ExitCode::from(1) })
+            Ok(if output.summary.outcome.is_completed() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
         }
         Command::Check { scenarios } => {
             for path in &scenarios {

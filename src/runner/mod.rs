@@ -10,7 +10,9 @@ use crate::metrics::{FlightMetrics, MetricsOptions};
 use crate::reference::ReferenceSpec;
 use crate::scenario::Scenario;
 use crate::sim::fly;
-use crate::telemetry::{CsvRecorder, FlightLog, MemoryRecorder, Recorder, RerunMode, TelemetryError};
+use crate::telemetry::{
+    CsvRecorder, FlightLog, MemoryRecorder, Recorder, RerunMode, TelemetryError,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -72,17 +74,24 @@ pub fn metrics_options(scenario: &Scenario) -> MetricsOptions {
 
 /// Flies `scenario` and writes its outputs into `opts.out_dir`.
 pub fn run_scenario(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RunError> {
-    std::fs::create_dir_all(&opts.out_dir).map_err(|source| RunError::Io { path: opts.out_dir.clone(), source })?;
+    std::fs::create_dir_all(&opts.out_dir).map_err(|source| RunError::Io {
+        path: opts.out_dir.clone(),
+        source,
+    })?;
     let seed = opts.seed.unwrap_or(scenario.file.seed);
     let setup = scenario.flight(seed).map_err(RunError::Internal)?;
     let mut memory = MemoryRecorder::new();
-    let mut csv = opts.csv.then(|| CsvRecorder::new(opts.out_dir.join("timeseries.csv")));
+    let mut csv = opts
+        .csv
+        .then(|| CsvRecorder::new(opts.out_dir.join("timeseries.csv")));
     let mut progress = progress::ProgressRecorder::new(opts.progress, scenario.file.duration_s);
     #[cfg(feature = "rerun")]
     let mut rerun = rerun_recorder(&opts.rerun, &opts.out_dir)?;
     #[cfg(not(feature = "rerun"))]
     if opts.rerun.iter().any(|m| *m != RerunMode::Off) {
-        eprintln!("warning: this quadlab was built without the `rerun` feature; no recording is made");
+        eprintln!(
+            "warning: this quadlab was built without the `rerun` feature; no recording is made"
+        );
     }
     let mut recorders: Vec<&mut dyn Recorder> = vec![&mut memory, &mut progress];
     if let Some(c) = csv.as_mut() {
@@ -97,15 +106,23 @@ pub fn run_scenario(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput,
     let wall_time_s = started.elapsed().as_secs_f64();
     drop(recorders);
     let log = memory.into_log();
-    let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario)).map_err(|e| RunError::Internal(e.to_string()))?;
+    let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario))
+        .map_err(|e| RunError::Internal(e.to_string()))?;
     let summary = RunSummary::new(scenario, seed, result, metrics, wall_time_s);
     write_summary(&summary, &opts.out_dir.join("summary.json"))?;
     Ok(RunOutput { summary, log })
 }
 
 #[cfg(feature = "rerun")]
-fn rerun_recorder(modes: &[RerunMode], dir: &Path) -> Result<Option<crate::telemetry::RerunRecorder>, RunError> {
-    let modes: Vec<RerunMode> = modes.iter().filter(|m| **m != RerunMode::Off).map(|m| m.resolved_in(dir)).collect();
+fn rerun_recorder(
+    modes: &[RerunMode],
+    dir: &Path,
+) -> Result<Option<crate::telemetry::RerunRecorder>, RunError> {
+    let modes: Vec<RerunMode> = modes
+        .iter()
+        .filter(|m| **m != RerunMode::Off)
+        .map(|m| m.resolved_in(dir))
+        .collect();
     if modes.is_empty() {
         return Ok(None);
     }
@@ -114,7 +131,11 @@ fn rerun_recorder(modes: &[RerunMode], dir: &Path) -> Result<Option<crate::telem
 
 /// Writes `summary.json` (pretty, with a trailing newline).
 pub fn write_summary(summary: &RunSummary, path: &Path) -> Result<(), RunError> {
-    let mut text = serde_json::to_string_pretty(summary).map_err(|e| RunError::Internal(e.to_string()))?;
+    let mut text =
+        serde_json::to_string_pretty(summary).map_err(|e| RunError::Internal(e.to_string()))?;
     text.push('\n');
-    std::fs::write(path, text).map_err(|source| RunError::Io { path: path.to_path_buf(), source })
+    std::fs::write(path, text).map_err(|source| RunError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }

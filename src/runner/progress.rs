@@ -16,8 +16,10 @@ impl ProgressRecorder {
         let bar = (enabled && std::io::stderr().is_terminal()).then(|| {
             let bar = ProgressBar::new((duration_s * 1000.0).round() as u64);
             bar.set_style(
-                ProgressStyle::with_template("{spinner} sim {msg} [{bar:40}] {percent:>3}% eta {eta}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+                ProgressStyle::with_template(
+                    "{spinner} sim {msg} [{bar:40}] {percent:>3}% eta {eta}",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
             );
             bar
         });

@@ -40,7 +40,13 @@ pub struct RunSummary {
 
 impl RunSummary {
     /// Assembles the summary of a finished flight.
-    pub fn new(scenario: &Scenario, seed: u64, result: FlightResult, metrics: FlightMetrics, wall_time_s: f64) -> RunSummary {
+    pub fn new(
+        scenario: &Scenario,
+        seed: u64,
+        result: FlightResult,
+        metrics: FlightMetrics,
+        wall_time_s: f64,
+    ) -> RunSummary {
         let controller = toml::Value::try_from(&scenario.file.controller)
             .ok()
             .and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(str::to_string))
@@ -57,7 +63,11 @@ impl RunSummary {
             stats: result.stats,
             metrics,
             wall_time_s,
-            real_time_factor: if wall_time_s > 0.0 { result.t_end / wall_time_s } else { f64::INFINITY },
+            real_time_factor: if wall_time_s > 0.0 {
+                result.t_end / wall_time_s
+            } else {
+                f64::INFINITY
+            },
             warnings: scenario.warnings.clone(),
         }
     }
@@ -76,8 +86,10 @@ fn axis_row(name: &str, unit: &str, a: &AxisMetrics) -> String {
         num(a.rms_error, unit),
         num(a.max_abs_error, unit),
         num(a.final_error, unit),
-        a.settling_time_s.map_or("—".into(), |s| format!("{s:.2} s")),
-        a.overshoot_percent.map_or("—".into(), |s| format!("{s:.2} %")),
+        a.settling_time_s
+            .map_or("—".into(), |s| format!("{s:.2} s")),
+        a.overshoot_percent
+            .map_or("—".into(), |s| format!("{s:.2} %")),
     )
 }
 
@@ -85,9 +97,15 @@ fn axis_row(name: &str, unit: &str, a: &AxisMetrics) -> String {
 pub fn format_summary_table(s: &RunSummary) -> String {
     let m = &s.metrics;
     let mut out = String::new();
-    out += &format!("scenario   {} ({}), controller {}, seed {}\n", s.scenario, s.scenario_file, s.controller, s.seed);
+    out += &format!(
+        "scenario   {} ({}), controller {}, seed {}\n",
+        s.scenario, s.scenario_file, s.controller, s.seed
+    );
     out += &format!("outcome    {}\n", s.outcome);
-    out += &format!("           {:>14} {:>14} {:>14} {:>10} {:>10}\n", "RMS error", "max error", "final error", "settling", "overshoot");
+    out += &format!(
+        "           {:>14} {:>14} {:>14} {:>10} {:>10}\n",
+        "RMS error", "max error", "final error", "settling", "overshoot"
+    );
     out += &axis_row("x", "m", &m.x);
     out += &axis_row("y", "m", &m.y);
     out += &axis_row("z", "m", &m.z);
@@ -101,11 +119,19 @@ pub fn format_summary_table(s: &RunSummary) -> String {
         tv(m.chattering.u_tv_per_s[2]),
         tv(m.chattering.u_tv_per_s[3]),
     );
-    let rotors: Vec<String> = m.chattering.rotor_speed_tv_per_s.iter().map(|v| tv(*v)).collect();
+    let rotors: Vec<String> = m
+        .chattering
+        .rotor_speed_tv_per_s
+        .iter()
+        .map(|v| tv(*v))
+        .collect();
     out += &format!("           rotor speeds {} rad/s²\n", rotors.join(", "));
     out += &format!(
         "peak tilt  {}\n",
-        m.peak_tilt_rad.map_or("—".into(), |v| format!("{:.2}° ({v:.4} rad)", v.to_degrees()))
+        m.peak_tilt_rad.map_or("—".into(), |v| format!(
+            "{:.2}° ({v:.4} rad)",
+            v.to_degrees()
+        ))
     );
     let sat: Vec<String> = m
         .saturation
@@ -119,7 +145,9 @@ pub fn format_summary_table(s: &RunSummary) -> String {
     );
     out += &format!(
         "guards     arcsin clipped {}, |U1|≈0 {}, tilt denominator {}\n",
-        s.stats.guards.arcsin_clipped, s.stats.guards.thrust_near_zero, s.stats.guards.tilt_denominator
+        s.stats.guards.arcsin_clipped,
+        s.stats.guards.thrust_near_zero,
+        s.stats.guards.tilt_denominator
     );
     out += &format!(
         "time       {:.2} s simulated in {:.3} s wall ({:.0}× real time)\n",

@@ -15,7 +15,8 @@ impl Scenario {
         let plant_airframe = mismatch::apply(&self.airframe, &f.mismatch)?;
         let controller = f.controller.build(nominal).map_err(|e| e.to_string())?;
         let trajectory = f.reference.build().map_err(|e| e.to_string())?;
-        let wind = crate::wind::build_wind(&f.wind, self.rates.dt(), seed).map_err(|e| e.to_string())?;
+        let wind =
+            crate::wind::build_wind(&f.wind, self.rates.dt(), seed).map_err(|e| e.to_string())?;
         Ok(FlightSetup {
             name: self.name.clone(),
             plant_airframe,

@@ -57,7 +57,10 @@ pub fn parse_scenario(
         })?;
         toml::from_str(&rewritten).map_err(|e| ScenarioError::Toml {
             path: path.to_path_buf(),
-            message: format!("after --set overrides: {}", describe_toml_error(&rewritten, &e)),
+            message: format!(
+                "after --set overrides: {}",
+                describe_toml_error(&rewritten, &e)
+            ),
         })?
     };
     validate(file, path)
@@ -83,15 +86,24 @@ fn nearest_key_hint(message: &str) -> Option<String> {
     let best = names
         .iter()
         .min_by_key(|n| strsim::damerau_levenshtein(given, n))?;
-    let what = if kind.contains("field") { "key" } else { "value" };
-    Some(format!("help: unknown {what} `{given}`; the nearest valid one is `{best}`"))
+    let what = if kind.contains("field") {
+        "key"
+    } else {
+        "value"
+    };
+    Some(format!(
+        "help: unknown {what} `{given}`; the nearest valid one is `{best}`"
+    ))
 }
 
 /// Applies `a.b.c=value`: the value is read as TOML (number, bool, string, array, inline
 /// table), or taken as a plain string if it does not parse. Numeric segments index arrays
 /// (`wind.0.peak_w=[3, 0, 0]`).
 fn apply_override(root: &mut toml::Table, assignment: &str) -> Result<(), ScenarioError> {
-    let fail = |message: String| ScenarioError::Override { assignment: assignment.to_string(), message };
+    let fail = |message: String| ScenarioError::Override {
+        assignment: assignment.to_string(),
+        message,
+    };
     let (key, raw) = assignment
         .split_once('=')
         .ok_or_else(|| fail("expected key=value".into()))?;
@@ -111,34 +123,54 @@ fn apply_override(root: &mut toml::Table, assignment: &str) -> Result<(), Scenar
             return Ok(());
         }
         let next_is_index = segments[i + 1].parse::<usize>().is_ok();
-        let entry = node.entry(seg.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
+        let entry = node
+            .entry(seg.to_string())
+            .or_insert_with(|| toml::Value::Table(Default::default()));
         if next_is_index {
             let index: usize = segments[i + 1].parse().expect("checked numeric");
-            let array = entry.as_array_mut().ok_or_else(|| fail(format!("`{seg}` is not an array")))?;
-            let item = array.get_mut(index).ok_or_else(|| fail(format!("`{seg}` has no element {index}")))?;
-            let table = item.as_table_mut().ok_or_else(|| fail(format!("`{seg}.{index}` is not a table")))?;
+            let array = entry
+                .as_array_mut()
+                .ok_or_else(|| fail(format!("`{seg}` is not an array")))?;
+            let item = array
+                .get_mut(index)
+                .ok_or_else(|| fail(format!("`{seg}` has no element {index}")))?;
+            let table = item
+                .as_table_mut()
+                .ok_or_else(|| fail(format!("`{seg}.{index}` is not a table")))?;
             if i + 2 == segments.len() {
-                return Err(fail("cannot replace a whole array element; set one of its keys".into()));
+                return Err(fail(
+                    "cannot replace a whole array element; set one of its keys".into(),
+                ));
             }
             // Skip the index segment by recursing on the rest.
             let rest = segments[i + 2..].join(".");
             return apply_override(table, &format!("{rest}={raw}"));
         }
-        node = entry.as_table_mut().ok_or_else(|| fail(format!("`{seg}` is not a table")))?;
+        node = entry
+            .as_table_mut()
+            .ok_or_else(|| fail(format!("`{seg}` is not a table")))?;
     }
     Ok(())
 }
 
 /// TOML allows `nan` and `inf`; no quantity in a scenario may be either.
 fn reject_non_finite(value: &toml::Value, at: &str, path: &Path) -> Result<(), ScenarioError> {
-    let child = |k: &str| if at.is_empty() { k.to_string() } else { format!("{at}.{k}") };
+    let child = |k: &str| {
+        if at.is_empty() {
+            k.to_string()
+        } else {
+            format!("{at}.{k}")
+        }
+    };
     match value {
         toml::Value::Float(f) if !f.is_finite() => Err(ScenarioError::Invalid {
             path: path.to_path_buf(),
             field: at.to_string(),
             message: format!("{f} is not a finite number"),
         }),
-        toml::Value::Table(t) => t.iter().try_for_each(|(k, v)| reject_non_finite(v, &child(k), path)),
+        toml::Value::Table(t) => t
+            .iter()
+            .try_for_each(|(k, v)| reject_non_finite(v, &child(k), path)),
         toml::Value::Array(a) => a
             .iter()
             .enumerate()

@@ -13,7 +13,12 @@ pub fn apply(nominal: &AirframeModel, m: &Mismatch) -> Result<AirframeModel, Str
     a.mass_kg *= m.mass;
     let s = Matrix3::from_diagonal(&Vector3::from(m.inertia).map(f64::sqrt));
     a.inertia_b = s * a.inertia_b * s;
-    check_inertia(&a.inertia_b).map_err(|e| format!("inertia factors {:?} give an impossible body: {e}", m.inertia))?;
+    check_inertia(&a.inertia_b).map_err(|e| {
+        format!(
+            "inertia factors {:?} give an impossible body: {e}",
+            m.inertia
+        )
+    })?;
     let offset = Vector3::from(m.com_offset_m);
     for r in &mut a.rotors {
         r.p_b.x *= m.arm;

@@ -205,6 +205,10 @@ pub struct OutputsSection {
 
 impl Default for OutputsSection {
     fn default() -> Self {
-        OutputsSection { dir: None, csv: true, rerun: RerunMode::Save(DEFAULT_RECORDING_FILE.into()) }
+        OutputsSection {
+            dir: None,
+            csv: true,
+            rerun: RerunMode::Save(DEFAULT_RECORDING_FILE.into()),
+        }
     }
 }

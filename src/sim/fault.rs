@@ -43,24 +43,48 @@ pub struct Fault {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 enum FaultEntry {
-    RotorThrustLoss { at_s: f64, rotor: usize, fraction: f64 },
-    MotorStuck { at_s: f64, rotor: usize },
-    SensorDropout { at_s: f64, duration_s: f64 },
-    SensorNan { at_s: f64 },
+    RotorThrustLoss {
+        at_s: f64,
+        rotor: usize,
+        fraction: f64,
+    },
+    MotorStuck {
+        at_s: f64,
+        rotor: usize,
+    },
+    SensorDropout {
+        at_s: f64,
+        duration_s: f64,
+    },
+    SensorNan {
+        at_s: f64,
+    },
 }
 
 impl TryFrom<FaultEntry> for Fault {
     type Error = std::convert::Infallible;
     fn try_from(e: FaultEntry) -> Result<Fault, Self::Error> {
         Ok(match e {
-            FaultEntry::RotorThrustLoss { at_s, rotor, fraction } => {
-                Fault { at_s, kind: FaultKind::RotorThrustLoss { rotor, fraction } }
-            }
-            FaultEntry::MotorStuck { at_s, rotor } => Fault { at_s, kind: FaultKind::MotorStuck { rotor } },
-            FaultEntry::SensorDropout { at_s, duration_s } => {
-                Fault { at_s, kind: FaultKind::SensorDropout { duration_s } }
-            }
-            FaultEntry::SensorNan { at_s } => Fault { at_s, kind: FaultKind::SensorNan },
+            FaultEntry::RotorThrustLoss {
+                at_s,
+                rotor,
+                fraction,
+            } => Fault {
+                at_s,
+                kind: FaultKind::RotorThrustLoss { rotor, fraction },
+            },
+            FaultEntry::MotorStuck { at_s, rotor } => Fault {
+                at_s,
+                kind: FaultKind::MotorStuck { rotor },
+            },
+            FaultEntry::SensorDropout { at_s, duration_s } => Fault {
+                at_s,
+                kind: FaultKind::SensorDropout { duration_s },
+            },
+            FaultEntry::SensorNan { at_s } => Fault {
+                at_s,
+                kind: FaultKind::SensorNan,
+            },
         })
     }
 }
@@ -69,9 +93,15 @@ impl From<Fault> for FaultEntry {
     fn from(f: Fault) -> FaultEntry {
         let at_s = f.at_s;
         match f.kind {
-            FaultKind::RotorThrustLoss { rotor, fraction } => FaultEntry::RotorThrustLoss { at_s, rotor, fraction },
+            FaultKind::RotorThrustLoss { rotor, fraction } => FaultEntry::RotorThrustLoss {
+                at_s,
+                rotor,
+                fraction,
+            },
             FaultKind::MotorStuck { rotor } => FaultEntry::MotorStuck { at_s, rotor },
-            FaultKind::SensorDropout { duration_s } => FaultEntry::SensorDropout { at_s, duration_s },
+            FaultKind::SensorDropout { duration_s } => {
+                FaultEntry::SensorDropout { at_s, duration_s }
+            }
             FaultKind::SensorNan => FaultEntry::SensorNan { at_s },
         }
     }
