@@ -44,6 +44,29 @@ pub use thrust::{thrust_and_attitude, ThrustAttitude};
 use crate::types::{Command, Reference, SensedState};
 
 /// A flight controller. Campaigns fly on rayon threads, hence `Send`.
+///
+/// The only state a controller is ever given is a [`SensedState`]; nothing in `control/` uses
+/// `plant`, `sensors` or `sim`, so truth is out of reach by the module graph. The type system
+/// enforces it at every call site: this compiles,
+///
+/// ```
+/// use quadlab::control::Controller;
+/// use quadlab::types::{Reference, SensedState};
+/// fn fly(c: &mut dyn Controller, measured: &SensedState) {
+///     c.update(0.0, measured, &Reference::default());
+/// }
+/// ```
+///
+/// and the same call with the simulator's truth does not:
+///
+/// ```compile_fail,E0308
+/// use quadlab::control::Controller;
+/// use quadlab::plant::TruthState;
+/// use quadlab::types::Reference;
+/// fn fly(c: &mut dyn Controller, truth: &TruthState) {
+///     c.update(0.0, truth, &Reference::default());
+/// }
+/// ```
 pub trait Controller: Send {
     /// One control update at time `t` (s) from the measured state and the wanted trajectory.
     /// Controllers with memory (integrators, filters) take their step length from successive `t`.

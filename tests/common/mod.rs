@@ -25,3 +25,20 @@ pub fn paper_airframe() -> AirframeModel {
 pub fn paper_urdf_text() -> String {
     std::fs::read_to_string(paper_model_path()).expect("paper model readable")
 }
+
+/// Flies a shipped scenario with `overrides` into a temporary directory (no CSV, no rerun) and
+/// returns its summary and log.
+pub fn fly_scenario(name: &str, overrides: &[&str]) -> quadlab::runner::RunOutput {
+    let path = root().join("scenarios").join(name);
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let scenario = quadlab::scenario::load_scenario(&path, &overrides).expect("scenario loads");
+    let dir = tempfile::tempdir().unwrap();
+    let opts = quadlab::runner::RunOptions {
+        out_dir: dir.path().to_path_buf(),
+        csv: false,
+        rerun: vec![],
+        progress: false,
+        seed: None,
+    };
+    quadlab::runner::run_scenario(&scenario, &opts).expect("flight runs")
+}
