@@ -123,45 +123,6 @@ fn pid_baseline_flies_the_step() {
     }
 }
 
-/// Equilibrium z offset under a constant unmodelled acceleration `delta` (per unit nominal
-/// mass) with switching gain `k`: BSMC holds where k·sign(s) + q·α·e = δ (no offset once
-/// k > δ, the sliding-mode robustness condition); fuzzy BSMC, whose switching is linear inside
-/// its boundary layer, where K·sig(α·e/Φ) + q·α·e = δ.
-fn predicted_z_offset(fuzzy: bool, k: f64, delta: f64) -> f64 {
-    let (q, alpha, phi, r) = (3.0, 3.0, 0.5, 0.5);
-    let sig = |z: f64| {
-        if z >= 1.0 {
-            1.0
-        } else if z >= r / 2.0 {
-            (z + 1.0 - r) / (2.0 - r)
-        } else {
-            z / r
-        }
-    };
-    let switching = |e: f64| {
-        if fuzzy {
-            k * sig(alpha * e / phi)
-        } else if e > 0.0 {
-            k
-        } else {
-            0.0
-        }
-    };
-    if !fuzzy && k >= delta {
-        return 0.0;
-    }
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    for _ in 0..100 {
-        let e = 0.5 * (lo + hi);
-        if switching(e) + q * alpha * e > delta {
-            hi = e
-        } else {
-            lo = e
-        }
-    }
-    lo
-}
-
 /// With 20 % more mass than the controller believes, the missing weight is a constant
 /// disturbance of 0.2·g = 1.96 m/s² in z. The spec's k_z = 1 m/s² is below it, so both laws
 /// converge to an equilibrium *offset* (predicted above and checked here); raising k_z to
@@ -182,7 +143,7 @@ fn heavier_plant_with_the_nominal_controller_still_converges() {
             let out = common::fly_scenario(file, &["mismatch.mass=1.2", &gains]);
             assert!(out.summary.outcome.is_completed());
             let z_err = out.summary.metrics.z.final_error.unwrap();
-            let offset = predicted_z_offset(fuzzy, k, delta);
+            let offset = common::predicted_z_offset(fuzzy, k, delta);
             // Converged: over the last 2 s z stays within 2 mm of where it ends (BSMC chatters
             // around its equilibrium, so the instantaneous speed is not zero).
             let tail: Vec<f64> = out

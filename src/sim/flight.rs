@@ -241,7 +241,10 @@ impl Tick {
                 self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
             }
             if self.schedule.control_due(k) {
-                self.control(setup);
+                if let Err(reason) = self.control(setup) {
+                    self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
+                    return Ok(Outcome::Diverged { t: self.t, reason });
+                }
             }
             let wind_w = setup.wind.velocity(self.t, &truth.p_w);
             if k == self.n_steps {
@@ -330,7 +333,9 @@ impl Tick {
         Ok(())
     }
 
-    fn control(&mut self, setup: &mut FlightSetup) {
+    /// One controller update; a non-finite command (from non-finite measurements or a law
+    /// that blew up) ends the flight rather than being clipped into a quiet zero.
+    fn control(&mut self, setup: &mut FlightSetup) -> Result<(), String> {
         let sensed = self.sensed.as_ref().expect("sampled before control");
         let reference = setup.trajectory.at(self.t);
         self.command = setup.controller.update(self.t, sensed, &reference);
@@ -338,9 +343,22 @@ impl Tick {
         self.stats
             .guards
             .accumulate(&self.command.diagnostics.guards);
+        if self.command.u.iter().any(|u| !u.is_finite()) {
+            let from_sensors = sensed.paper_state().iter().any(|v| !v.is_finite());
+            return Err(format!(
+                "the controller produced a non-finite command U = {:?}{}",
+                self.command.u,
+                if from_sensors {
+                    " from non-finite measurements"
+                } else {
+                    ""
+                }
+            ));
+        }
         let out = self.mixer.speeds(&self.command.u);
         self.stats.mixer_clipped += out.clipped as u64;
         self.wanted = out.speeds;
+        Ok(())
     }
 
     fn physics_step(

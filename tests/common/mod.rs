@@ -42,3 +42,42 @@ pub fn fly_scenario(name: &str, overrides: &[&str]) -> quadlab::runner::RunOutpu
     };
     quadlab::runner::run_scenario(&scenario, &opts).expect("flight runs")
 }
+
+/// Equilibrium z offset under a constant unmodelled acceleration `delta` (per unit nominal
+/// mass) with switching gain `k`: BSMC holds where k·sign(s) + q·α·e = δ (no offset once
+/// k > δ, the sliding-mode robustness condition); fuzzy BSMC, whose switching is linear inside
+/// its boundary layer, where K·sig(α·e/Φ) + q·α·e = δ.
+pub fn predicted_z_offset(fuzzy: bool, k: f64, delta: f64) -> f64 {
+    let (q, alpha, phi, r) = (3.0, 3.0, 0.5, 0.5);
+    let sig = |z: f64| {
+        if z >= 1.0 {
+            1.0
+        } else if z >= r / 2.0 {
+            (z + 1.0 - r) / (2.0 - r)
+        } else {
+            z / r
+        }
+    };
+    let switching = |e: f64| {
+        if fuzzy {
+            k * sig(alpha * e / phi)
+        } else if e > 0.0 {
+            k
+        } else {
+            0.0
+        }
+    };
+    if !fuzzy && k >= delta {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..100 {
+        let e = 0.5 * (lo + hi);
+        if switching(e) + q * alpha * e > delta {
+            hi = e
+        } else {
+            lo = e
+        }
+    }
+    lo
+}
