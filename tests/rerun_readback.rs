@@ -5,8 +5,9 @@
 //! rerun-sdk 0.36.3 into `<target>/rerun-venv`. CI runs this test; set `QUADLAB_SKIP_PYTHON=1`
 //! to skip it where Python is unavailable (it then says so loudly).
 //!
-//! Until the flight loop and the CSV recorder land, the flight is synthetic and the test
-//! writes the matching CSV itself.
+//! Two flights: a recording made by `quadlab run` itself (checked against the run's own
+//! `timeseries.csv`), and a synthetic flight that exercises every collision-shape kind and the
+//! ground.
 #![cfg(feature = "rerun")]
 
 #[path = "rerun/synthetic_flight.rs"]
@@ -43,11 +44,7 @@ fn write_csv(path: &Path, records: &[StepRecord]) {
 
 #[test]
 fn python_reader_sees_every_series_with_the_recorded_values() {
-    if std::env::var("QUADLAB_SKIP_PYTHON").as_deref() == Ok("1") {
-        eprintln!(
-            "\n!!!!!!!!!! SKIPPED rerun Python readback: QUADLAB_SKIP_PYTHON=1 !!!!!!!!!!\n\
-             !!!!!!!!!! the .rrd written by RerunRecorder was NOT checked     !!!!!!!!!!\n"
-        );
+    if skip_python() {
         return;
     }
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
@@ -86,19 +83,7 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
     rec.finish(&Outcome::Completed).unwrap();
     write_csv(&csv, &records);
 
-    // The venv lives in the target dir (CARGO_TARGET_TMPDIR is <target>/tmp).
-    let target = tmp.parent().unwrap();
-    let setup = Command::new("bash")
-        .arg(repo().join("tests/rerun/setup_venv.sh"))
-        .env("CARGO_TARGET_DIR", target)
-        .output()
-        .expect("cannot run bash");
-    assert!(
-        setup.status.success(),
-        "setup_venv.sh failed:\n{}",
-        String::from_utf8_lossy(&setup.stderr)
-    );
-    let venv = String::from_utf8_lossy(&setup.stdout).trim().to_owned();
+    let venv = python_venv();
 
     let mut entities = paths::scalar_series(airframe.rotors.len());
     entities.extend(
@@ -123,12 +108,43 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
         entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
     }
 
-    let out = Command::new(Path::new(&venv).join("bin/python"))
+    read_back(&venv, &rrd, &csv, LOG_RATE_HZ, DURATION_S, &entities);
+}
+
+fn skip_python() -> bool {
+    if std::env::var("QUADLAB_SKIP_PYTHON").as_deref() == Ok("1") {
+        eprintln!(
+            "\n!!!!!!!!!! SKIPPED rerun Python readback: QUADLAB_SKIP_PYTHON=1 !!!!!!!!!!\n\
+             !!!!!!!!!! the .rrd was NOT checked                              !!!!!!!!!!\n"
+        );
+        return true;
+    }
+    false
+}
+
+/// The venv with rerun-sdk (made once in the target dir; CARGO_TARGET_TMPDIR is <target>/tmp).
+fn python_venv() -> String {
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap();
+    let setup = Command::new("bash")
+        .arg(repo().join("tests/rerun/setup_venv.sh"))
+        .env("CARGO_TARGET_DIR", target)
+        .output()
+        .expect("cannot run bash");
+    assert!(
+        setup.status.success(),
+        "setup_venv.sh failed:\n{}",
+        String::from_utf8_lossy(&setup.stderr)
+    );
+    String::from_utf8_lossy(&setup.stdout).trim().to_owned()
+}
+
+fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entities: &[String]) {
+    let out = Command::new(Path::new(venv).join("bin/python"))
         .arg(repo().join("tests/rerun/read_back.py"))
-        .arg(&rrd)
-        .arg(&csv)
-        .args(["--log-rate", &LOG_RATE_HZ.to_string()])
-        .args(["--duration", &DURATION_S.to_string()])
+        .arg(rrd)
+        .arg(csv)
+        .args(["--log-rate", &rate.to_string()])
+        .args(["--duration", &duration.to_string()])
         .args(["--paths", &entities.join(",")])
         .output()
         .expect("cannot run the venv's python");
@@ -139,5 +155,56 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
     assert!(
         out.status.success(),
         "read_back.py failed:\n{stdout}\n{stderr}"
+    );
+}
+
+#[test]
+fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
+    if skip_python() {
+        return;
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_run");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (rate, duration) = (100.0, 3.0);
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .arg("run")
+        .arg(repo().join("scenarios/gust_hover_fuzzy.toml"))
+        .arg("--out")
+        .arg(&dir)
+        .args([
+            "--rerun",
+            "save",
+            "--set",
+            &format!("duration_s={duration}"),
+            "--set",
+            &format!("rates.log_hz={rate}"),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut entities = paths::scalar_series(4);
+    entities.extend(
+        [
+            paths::QUAD,
+            paths::QUAD_BOXES,
+            paths::QUAD_CYLINDERS,
+            paths::TRAIL_HEAD,
+            paths::REFERENCE_PATH,
+            paths::WIND_ARROW,
+            paths::EVENTS,
+        ]
+        .map(String::from),
+    );
+    for i in 1..=4 {
+        entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
+    }
+    let venv = python_venv();
+    read_back(
+        &venv,
+        &dir.join("recording.rrd"),
+        &dir.join("timeseries.csv"),
+        rate,
+        duration,
+        &entities,
     );
 }
