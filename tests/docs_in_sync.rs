@@ -12,6 +12,9 @@ fn scenarios_readme_lists_every_csv_column_with_its_unit() {
     if !readme.contains(table.trim()) {
         let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("csv_columns.md");
         std::fs::write(&out, &table).unwrap();
-        panic!("scenarios/README.md is out of date with csv_columns(); the current table is in {}", out.display());
+        panic!(
+            "scenarios/README.md is out of date with csv_columns(); the current table is in {}",
+            out.display()
+        );
     }
 }
