@@ -117,26 +117,7 @@ impl fmt::Debug for WindSum {
     }
 }
 
-/// The splitmix64 finaliser: a bijection of `u64` that spreads every input bit over every output
-/// bit (Steele, Lea & Flood 2014; the `SplittableRandom` mixer of Java).
-fn splitmix64_mix(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// A seed for sub-stream `stream` of a flight seeded with `seed`: `mix(mix(seed + γ) ⊕ stream)`
-/// with the splitmix64 mixer and golden-ratio increment γ.
-///
-/// Why hash twice: a single `mix(seed + stream·γ)` (the k-th splitmix64 output) makes
-/// `(seed, stream + 1)` and `(seed + γ, stream)` collide, a structured overlap that campaigns,
-/// whose seeds are themselves derived, could hit. Mixing the seed first and then the stream
-/// leaves no such pattern. Deterministic and platform-independent; reuse it wherever one seed
-/// must fan out into independent streams (wind terms by index, campaign runs by number, ...).
-pub fn derive_seed(seed: u64, stream: u64) -> u64 {
-    const GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
-    splitmix64_mix(splitmix64_mix(seed.wrapping_add(GAMMA)) ^ stream)
-}
+pub use crate::rng::derive_seed;
 
 #[cfg(test)]
 mod tests {
