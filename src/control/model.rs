@@ -252,20 +252,10 @@ pub(crate) mod tests {
     use super::*;
 
     /// The paper airframe of spec §12 (test-only: no physical numbers in library code).
+    /// The nominal model of the paper's airframe, read from the model file (so these tests
+    /// also check that `models/zeghlache_quadrotor.urdf` carries the spec's numbers).
     pub(crate) fn paper_model() -> NominalModel {
-        NominalModel {
-            mass_kg: 0.486,
-            gravity: 9.81,
-            inertia: Vector3::new(3.8278e-3, 3.8278e-3, 7.6566e-3),
-            arm_m: 0.25,
-            lift_b: 2.9842e-5,
-            drag_d: 3.232e-7,
-            rotor_inertia_jr: 2.8385e-5,
-            kft: Vector3::new(5.567e-4, 5.567e-4, 6.354e-4),
-            kfa: Vector3::new(5.567e-4, 5.567e-4, 6.354e-4),
-            // Rotors 1 and 3 clockwise, 2 and 4 counter-clockwise (spec §3).
-            spin_signs: [-1.0, 1.0, -1.0, 1.0].into_iter().collect(),
-        }
+        NominalModel::from_airframe(&crate::airframe::tests::paper_airframe(), 9.81)
     }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
