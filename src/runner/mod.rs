@@ -9,7 +9,7 @@ pub use summary::{format_summary_table, RunSummary};
 use crate::metrics::{FlightMetrics, MetricsOptions};
 use crate::reference::ReferenceSpec;
 use crate::scenario::Scenario;
-use crate::sim::fly;
+use crate::sim::{fly, FlightResult};
 use crate::telemetry::{
     CsvRecorder, FlightLog, MemoryRecorder, Recorder, RerunMode, TelemetryError,
 };
@@ -70,6 +70,20 @@ pub fn metrics_options(scenario: &Scenario) -> MetricsOptions {
     opts.voltage_min = scenario.airframe.motor.voltage_min;
     opts.voltage_max = scenario.airframe.motor.voltage_max;
     opts
+}
+
+/// Flies `scenario` with `seed`, keeping the log in memory only, and measures it: the path of
+/// campaign flights, which write no files of their own.
+pub fn fly_in_memory(
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<(FlightResult, FlightMetrics), RunError> {
+    let setup = scenario.flight(seed).map_err(RunError::Internal)?;
+    let mut memory = MemoryRecorder::new();
+    let result = fly(setup, &mut [&mut memory])?;
+    let metrics = FlightMetrics::from_log(memory.log(), &metrics_options(scenario))
+        .map_err(|e| RunError::Internal(e.to_string()))?;
+    Ok((result, metrics))
 }
 
 /// Flies `scenario` and writes its outputs into `opts.out_dir`.
