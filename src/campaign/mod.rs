@@ -1,1 +1,38 @@
-//! (in progress)
+//! Monte Carlo campaigns: how often a controller survives when the model it believes is wrong.
+//!
+//! A campaign file names a base scenario, fixed `[set]` overrides, `[[sample]]` distributions
+//! over any scenario key, a number of flights and `[criteria]`. Flight `i` flies the base with
+//! the values drawn for it, applied through the scenario loader's own `--set` mechanism (so any
+//! key can be sampled and a bad one is named as the loader names it), with seed
+//! `derive_seed(seed, i)`; its values come from a separate stream of that seed. So a flight
+//! depends on nothing but the campaign and `i`: it can be reflown alone
+//! (`quadlab run --from-campaign FILE --index N`), in any order, on any number of threads or
+//! machines (`--shard K/N`, then `quadlab merge`). Schema: `scenarios/CAMPAIGNS.md`.
+
+mod criteria;
+mod error;
+mod load;
+mod merge;
+mod plots;
+mod record;
+mod results;
+mod run;
+mod sample;
+mod shard;
+mod spec;
+mod summary;
+
+pub use criteria::criterion_of;
+pub use error::CampaignError;
+pub use load::{load_campaign, Campaign, MAX_DRAWS};
+pub use merge::merge_results;
+pub use plots::{BY_FACTOR_FILE, HISTOGRAMS_FILE};
+pub use record::{FlightRecord, KeyMetrics};
+pub use results::{read_results, write_results, ResultsRead, ResultsWriter, RESULTS_FILE};
+pub use run::{run_campaign, write_report, CampaignOptions, CampaignRun, SUMMARY_FILE};
+pub use sample::{draw, FlightParams};
+pub use shard::Shard;
+pub use spec::{CampaignFile, Criteria, OnInvalid, SampleSpec};
+pub use summary::{
+    format_campaign_table, wilson_interval, CampaignSummary, FactorBin, Percentiles, WorstFlight,
+};

@@ -1,0 +1,167 @@
+//! Reading a campaign: the file, its base scenario, and the scenario of any one flight.
+
+use super::error::CampaignError;
+use super::record::{FlightRecord, KeyMetrics};
+use super::sample::{draw, FlightParams};
+use super::spec::{CampaignFile, OnInvalid};
+use crate::metrics::FlightMetrics;
+use crate::rng::derive_seed;
+use crate::runner::fly_in_memory;
+use crate::scenario::{describe_toml_error, parse_scenario, Scenario};
+use crate::sim::FlightResult;
+use std::path::{Path, PathBuf};
+
+/// Stream of a flight's seed that its sampling generator is derived from. Wind terms use the
+/// small streams 0, 1, …, so a large constant keeps the two apart.
+const SAMPLING_STREAM: u64 = 0x5341_4D50_4C45; // "SAMPLE"
+
+/// Draws tried per flight under `on_invalid = "redraw"` before giving up: a distribution that
+/// is invalid this often is a mistake, not a constraint.
+pub const MAX_DRAWS: u64 = 100;
+
+/// A campaign that passed validation, its base scenario read once.
+#[derive(Clone, Debug)]
+pub struct Campaign {
+    /// The campaign file.
+    pub path: PathBuf,
+    /// Name (from the file or its stem).
+    pub name: String,
+    /// Its content.
+    pub file: CampaignFile,
+    /// The base scenario file.
+    pub base_path: PathBuf,
+    base_text: String,
+    /// `[set]` as `key=value` assignments, in the order applied.
+    set: Vec<String>,
+}
+
+/// Loads and validates a campaign: the file, its base scenario with `[set]` applied, and the
+/// scenario of flight 0 (which applies every sampled key, so a mistyped key or a value of the
+/// wrong type is reported before anything flies).
+pub fn load_campaign(path: &Path) -> Result<Campaign, CampaignError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CampaignError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let file: CampaignFile = toml::from_str(&text).map_err(|e| CampaignError::Toml {
+        path: path.to_path_buf(),
+        message: describe_toml_error(&text, &e),
+    })?;
+    file.validate(path)?;
+    let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
+    let base_text = std::fs::read_to_string(&base_path).map_err(|source| CampaignError::Base {
+        campaign: path.to_path_buf(),
+        source: Box::new(crate::scenario::ScenarioError::Read {
+            path: base_path.clone(),
+            source,
+        }),
+    })?;
+    let set = file.set.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    let name = file.name.clone().unwrap_or_else(|| {
+        path.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "campaign".into())
+    });
+    let campaign = Campaign {
+        path: path.to_path_buf(),
+        name,
+        file,
+        base_path,
+        base_text,
+        set,
+    };
+    parse_scenario(&campaign.base_text, &campaign.base_path, &campaign.set).map_err(|source| {
+        CampaignError::Base {
+            campaign: path.to_path_buf(),
+            source: Box::new(source),
+        }
+    })?;
+    campaign.scenario(0)?;
+    Ok(campaign)
+}
+
+impl Campaign {
+    /// The seed flight `index` flies with.
+    pub fn flight_seed(&self, index: u64) -> u64 {
+        derive_seed(self.file.seed, index)
+    }
+
+    /// Draw `attempt` (0 first) of flight `index`'s parameters.
+    pub fn params(&self, index: u64, attempt: u64) -> FlightParams {
+        let stream = derive_seed(self.flight_seed(index), SAMPLING_STREAM);
+        let seed = if attempt == 0 {
+            stream
+        } else {
+            derive_seed(stream, attempt)
+        };
+        draw(&self.file.sample, seed)
+    }
+
+    /// The validated scenario of flight `index`: the base, `[set]`, then the samples, all
+    /// through the scenario loader's `--set` mechanism; with `on_invalid = "redraw"`, the first
+    /// draw that makes a valid scenario.
+    pub fn scenario(&self, index: u64) -> Result<(Scenario, FlightParams), CampaignError> {
+        let attempts = match self.file.on_invalid {
+            OnInvalid::Error => 1,
+            OnInvalid::Redraw => MAX_DRAWS,
+        };
+        let mut attempt = 0;
+        loop {
+            let mut params = self.params(index, attempt);
+            params.redraws = attempt;
+            let overrides: Vec<String> =
+                self.set.iter().chain(&params.overrides).cloned().collect();
+            match parse_scenario(&self.base_text, &self.base_path, &overrides) {
+                Ok(scenario) => return Ok((scenario, params)),
+                Err(_) if attempt + 1 < attempts => attempt += 1,
+                Err(source) => {
+                    return Err(CampaignError::Flight {
+                        campaign: self.path.clone(),
+                        index,
+                        params: format!(
+                            "{} (draw {} of {attempts})",
+                            params.overrides.join(" "),
+                            attempt + 1
+                        ),
+                        source: Box::new(source),
+                    })
+                }
+            }
+        }
+    }
+
+    /// Flies flight `index` (memory recorder only) and judges it.
+    pub fn fly(&self, index: u64) -> Result<FlightRecord, CampaignError> {
+        let (scenario, params) = self.scenario(index)?;
+        let (result, metrics) =
+            fly_in_memory(&scenario, self.flight_seed(index)).map_err(|e| CampaignError::Run {
+                index,
+                message: e.to_string(),
+            })?;
+        Ok(self.record(index, params, &result, &metrics))
+    }
+
+    /// The results line of a flown flight (also used by `run --from-campaign`).
+    pub fn record(
+        &self,
+        index: u64,
+        params: FlightParams,
+        result: &FlightResult,
+        metrics: &FlightMetrics,
+    ) -> FlightRecord {
+        let key = KeyMetrics::new(metrics, result.stats.first_contact_s);
+        let reasons = self.file.criteria.failures(&result.outcome, &key);
+        FlightRecord {
+            index,
+            seed: self.flight_seed(index),
+            params: params.params,
+            factors: params.factors,
+            redraws: params.redraws,
+            outcome: result.outcome.clone(),
+            t_end_s: result.t_end,
+            metrics: key,
+            passed: reasons.is_empty(),
+            reasons,
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! `quadlab campaign`: the flights of a campaign (or of one shard) on a local thread pool, each
+//! appended to `results.jsonl` the moment it lands, then the summary and plots.
+
+use super::error::CampaignError;
+use super::load::Campaign;
+use super::plots::write_plots;
+use super::record::FlightRecord;
+use super::results::{read_results, ResultsWriter, RESULTS_FILE};
+use super::shard::Shard;
+use super::summary::CampaignSummary;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::collections::BTreeSet;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// Name of the summary file.
+pub const SUMMARY_FILE: &str = "summary.json";
+
+/// How to run a campaign.
+#[derive(Clone, Debug)]
+pub struct CampaignOptions {
+    /// Worker threads (0: one per core).
+    pub jobs: usize,
+    /// Number of flights instead of the file's. Flight `i` is the same flight whatever this is,
+    /// so a short campaign is the start of the long one.
+    pub flights: Option<u64>,
+    /// Output directory.
+    pub out_dir: PathBuf,
+    /// Continue the results file in `out_dir`, skipping the flights it has.
+    pub resume: bool,
+    /// Which shard to fly.
+    pub shard: Shard,
+    /// Draw a progress bar (on an interactive stderr; a line every 10 % otherwise).
+    pub progress: bool,
+}
+
+/// A finished campaign run.
+#[derive(Debug)]
+pub struct CampaignRun {
+    /// Every record in the results file, sorted by index.
+    pub records: Vec<FlightRecord>,
+    /// Flights flown by this invocation.
+    pub flown: usize,
+    /// Flights skipped because the results file had them (`--resume`).
+    pub skipped: usize,
+    /// Wall-clock time of the flights, s.
+    pub wall_time_s: f64,
+    /// The summary written to `summary.json`.
+    pub summary: CampaignSummary,
+}
+
+/// Runs `campaign` as `opts` say.
+pub fn run_campaign(
+    campaign: &Campaign,
+    opts: &CampaignOptions,
+) -> Result<CampaignRun, CampaignError> {
+    std::fs::create_dir_all(&opts.out_dir).map_err(|source| CampaignError::Io {
+        path: opts.out_dir.clone(),
+        source,
+    })?;
+    let results_path = opts.out_dir.join(RESULTS_FILE);
+    let existing = read_results(&results_path)?;
+    if !opts.resume && (!existing.records.is_empty() || existing.torn) {
+        return Err(CampaignError::Usage(format!(
+            "{} already holds results: pass --resume to continue it, or --out for a new directory",
+            results_path.display()
+        )));
+    }
+    let mut done = BTreeSet::new();
+    for r in &existing.records {
+        if r.seed != campaign.flight_seed(r.index) || !opts.shard.contains(r.index) {
+            return Err(CampaignError::Usage(format!(
+                "{}: flight {} (seed {}) does not belong to shard {} of {}; resume it with the \
+                 campaign and --shard it was started with",
+                results_path.display(),
+                r.index,
+                r.seed,
+                opts.shard,
+                campaign.path.display()
+            )));
+        }
+        done.insert(r.index);
+    }
+    let flights = opts.flights.unwrap_or(campaign.file.flights);
+    let todo: Vec<u64> = (0..flights)
+        .filter(|i| opts.shard.contains(*i) && !done.contains(i))
+        .collect();
+    let writer = ResultsWriter::open(&results_path, existing.complete_len)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs)
+        .build()
+        .map_err(|e| CampaignError::Usage(format!("--jobs {}: {e}", opts.jobs)))?;
+    let progress = Progress::new(opts.progress, todo.len());
+    let started = Instant::now();
+    pool.install(|| {
+        todo.par_iter().with_max_len(1).try_for_each(|&i| {
+            let record = campaign.fly(i)?;
+            writer.append(&record)?;
+            progress.tick();
+            Ok::<(), CampaignError>(())
+        })
+    })?;
+    progress.finish();
+    let wall_time_s = started.elapsed().as_secs_f64();
+    let mut records = read_results(&results_path)?.records;
+    records.sort_by_key(|r| r.index);
+    let summary = write_report(&opts.out_dir, &records)?;
+    Ok(CampaignRun {
+        records,
+        flown: todo.len(),
+        skipped: done.len(),
+        wall_time_s,
+        summary,
+    })
+}
+
+/// Writes `summary.json` and the plots of `records` (sorted) into `dir`.
+pub fn write_report(
+    dir: &Path,
+    records: &[FlightRecord],
+) -> Result<CampaignSummary, CampaignError> {
+    let summary = CampaignSummary::new(records);
+    let path = dir.join(SUMMARY_FILE);
+    let mut text = serde_json::to_string_pretty(&summary).map_err(|e| CampaignError::Run {
+        index: 0,
+        message: format!("summary: {e}"),
+    })?;
+    text.push('\n');
+    std::fs::write(&path, text).map_err(|source| CampaignError::Io { path, source })?;
+    if !records.is_empty() {
+        write_plots(dir, records, &summary)?;
+    }
+    Ok(summary)
+}
+
+/// Flights done against flights to do: a bar with an ETA on a terminal, a line per tenth
+/// otherwise (logs of a batch job).
+struct Progress {
+    bar: Option<ProgressBar>,
+    lines: bool,
+    total: usize,
+    done: AtomicUsize,
+}
+
+impl Progress {
+    fn new(enabled: bool, total: usize) -> Progress {
+        let terminal = std::io::stderr().is_terminal();
+        let bar = (enabled && terminal).then(|| {
+            let bar = ProgressBar::new(total as u64);
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "{spinner} flights [{bar:40}] {pos}/{len} {per_sec} elapsed {elapsed} eta {eta}",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            bar
+        });
+        Progress {
+            bar,
+            lines: enabled && !terminal,
+            total,
+            done: AtomicUsize::new(0),
+        }
+    }
+
+    fn tick(&self) {
+        let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+        } else if self.lines
+            && self.total > 0
+            && (n * 10 / self.total) > ((n - 1) * 10 / self.total)
+        {
+            eprintln!("flights {n}/{}", self.total);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
