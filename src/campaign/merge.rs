@@ -9,13 +9,14 @@ use super::summary::CampaignSummary;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// Joins `inputs` into `out_dir/results.jsonl` (+ summary and plots). The same index twice is
-/// kept once if both lines agree and is an error if they do not (two different campaigns).
+/// Joins `inputs` into `out_dir/results.jsonl` (+ summary and plots), copying each line's
+/// bytes as stored. The same index twice is kept once if both lines agree and is an error if
+/// they do not (two different campaigns).
 pub fn merge_results(
     out_dir: &Path,
     inputs: &[impl AsRef<Path>],
 ) -> Result<(Vec<FlightRecord>, CampaignSummary), CampaignError> {
-    let mut by_index: BTreeMap<u64, FlightRecord> = BTreeMap::new();
+    let mut by_index: BTreeMap<u64, (String, FlightRecord)> = BTreeMap::new();
     for input in inputs {
         let path = input.as_ref();
         if !path.exists() {
@@ -31,9 +32,9 @@ pub fn merge_results(
                 path.display()
             );
         }
-        for r in read.records {
+        for (line, r) in read.lines.into_iter().zip(read.records) {
             match by_index.get(&r.index) {
-                Some(seen) if *seen != r => {
+                Some((seen, _)) if *seen != line => {
                     return Err(CampaignError::Usage(format!(
                         "{}: flight {} differs from the same flight in an earlier file: these \
                          are not shards of one campaign",
@@ -43,7 +44,7 @@ pub fn merge_results(
                 }
                 Some(_) => {}
                 None => {
-                    by_index.insert(r.index, r);
+                    by_index.insert(r.index, (line, r));
                 }
             }
         }
@@ -52,8 +53,8 @@ pub fn merge_results(
         path: out_dir.to_path_buf(),
         source,
     })?;
-    let records: Vec<FlightRecord> = by_index.into_values().collect();
-    write_results(&out_dir.join(RESULTS_FILE), &records)?;
+    let (lines, records): (Vec<String>, Vec<FlightRecord>) = by_index.into_values().unzip();
+    write_results(&out_dir.join(RESULTS_FILE), &lines)?;
     let summary = write_report(out_dir, &records)?;
     Ok((records, summary))
 }

@@ -16,6 +16,9 @@ pub const RESULTS_FILE: &str = "results.jsonl";
 pub struct ResultsRead {
     /// The complete records, in file order.
     pub records: Vec<FlightRecord>,
+    /// Each record's line exactly as stored (no newline). Kept because decoding and
+    /// re-encoding a float need not give back the same digits: a merge writes these bytes.
+    pub lines: Vec<String>,
     /// Bytes up to the end of the last complete line.
     pub complete_len: u64,
     /// True when a last line without its newline was dropped (a write cut short by a kill).
@@ -53,6 +56,7 @@ pub fn read_results(path: &Path) -> Result<ResultsRead, CampaignError> {
             message: e.to_string(),
         })?;
         out.records.push(record);
+        out.lines.push(String::from_utf8_lossy(body).into_owned());
     }
     Ok(out)
 }
@@ -99,9 +103,9 @@ impl ResultsWriter {
     }
 }
 
-/// Writes `records` (already sorted) as a fresh results file.
-pub fn write_results(path: &Path, records: &[FlightRecord]) -> Result<(), CampaignError> {
-    let text: String = records.iter().map(FlightRecord::to_line).collect();
+/// Writes `lines` (records as stored, already sorted, no newlines) as a fresh results file.
+pub fn write_results(path: &Path, lines: &[String]) -> Result<(), CampaignError> {
+    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
     std::fs::write(path, text).map_err(|source| CampaignError::Io {
         path: path.to_path_buf(),
         source,

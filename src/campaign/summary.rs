@@ -341,7 +341,10 @@ mod tests {
             "{lo} {hi}"
         );
         let [lo, hi] = wilson_interval(10, 10, Z_95);
-        assert!((hi - 1.0).abs() < 1e-12 && (lo - 0.7225).abs() < 1e-4, "{lo} {hi}");
+        assert!(
+            (hi - 1.0).abs() < 1e-12 && (lo - 0.7225).abs() < 1e-4,
+            "{lo} {hi}"
+        );
     }
 
     #[test]
