@@ -25,3 +25,5 @@ pub fn paper_airframe() -> AirframeModel {
 pub fn paper_urdf_text() -> String {
     std::fs::read_to_string(paper_model_path()).expect("paper model readable")
 }
+
+pub mod campaign;
