@@ -81,3 +81,5 @@ pub fn predicted_z_offset(fuzzy: bool, k: f64, delta: f64) -> f64 {
     }
     lo
 }
+
+pub mod campaign;
