@@ -3,6 +3,7 @@
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use quadlab::report::{run_paper_with, PaperOptions, ReportError};
 use quadlab::runner::{format_summary_table, run_scenario, RunOptions};
 use quadlab::scenario::load_scenario;
 use quadlab::telemetry::RerunMode;
@@ -43,6 +44,24 @@ enum Command {
         /// Do not draw a progress bar.
         #[arg(long)]
         no_progress: bool,
+    },
+    /// Reproduce the paper: STEP and HELIX × BSMC and fuzzy BSMC, plus the ideal-actuator and
+    /// gyro-sign side studies; writes report.md, PNG/SVG figures and one directory per run.
+    /// Exits 0 whatever the verdicts say (they are measurements) and prints them.
+    Paper {
+        /// Output directory.
+        #[arg(long, default_value = "runs/paper")]
+        out: PathBuf,
+        /// Directory holding paper_*.toml (default: the scenarios/ of this source tree).
+        #[arg(long)]
+        scenarios: Option<PathBuf>,
+        /// Also copy the README figures and README_SECTION.md into this directory (give it
+        /// relative to the README, e.g. scenarios/paper_figures).
+        #[arg(long, value_name = "DIR")]
+        readme_figures: Option<PathBuf>,
+        /// Do not write timeseries.csv for each run.
+        #[arg(long)]
+        no_csv: bool,
     },
     /// Validate scenario files without flying them (exit 2 on the first bad one).
     Check {
@@ -108,6 +127,43 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             } else {
                 ExitCode::from(1)
             })
+        }
+        Command::Paper {
+            out,
+            scenarios,
+            readme_figures,
+            no_csv,
+        } => {
+            let mut opts = PaperOptions::new(out);
+            if let Some(dir) = scenarios {
+                opts.scenario_dir = dir;
+            }
+            opts.csv = !no_csv;
+            opts.readme_figures_dir = readme_figures;
+            let report = match run_paper_with(&opts) {
+                Ok(r) => r,
+                Err(ReportError::Scenario(e)) => return Ok(bad_input(e)),
+                Err(e) => return Err(e.into()),
+            };
+            for v in &report.verdicts {
+                println!(
+                    "{:<6} {:<32} {}",
+                    v.manoeuvre,
+                    v.claim,
+                    if v.holds { "holds" } else { "DOES NOT HOLD" }
+                );
+                for e in &v.evidence {
+                    println!("         {e}");
+                }
+            }
+            println!(
+                "{} flights in {:.1} s, report and figures in {:.1} s total",
+                report.runs.len(),
+                report.flight_wall_time_s,
+                report.wall_time_s
+            );
+            println!("report     {}", report.report_path.display());
+            Ok(ExitCode::SUCCESS)
         }
         Command::Check { scenarios } => {
             for path in &scenarios {
