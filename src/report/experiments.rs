@@ -192,8 +192,9 @@ pub struct FlownRun {
 }
 
 /// Flies `runs` in parallel (rayon, one flight per core), each into `out_dir/<run id>/` with
-/// `summary.json` and, with `csv`, `timeseries.csv`; no rerun recording. The result keeps the
-/// order of `runs`.
+/// `summary.json` and, with `csv`, `timeseries.csv` for the main flights (21 MB each at 1 kHz;
+/// the side-study twins differ in one setting and would triple the disk use); no rerun
+/// recording. The result keeps the order of `runs`.
 pub fn fly_runs(
     runs: &[RunSpec],
     scenario_dir: &Path,
@@ -201,7 +202,10 @@ pub fn fly_runs(
     csv: bool,
 ) -> Result<Vec<FlownRun>, ReportError> {
     runs.par_iter()
-        .map(|spec| fly_one(*spec, scenario_dir, &out_dir.join(spec.id()), csv))
+        .map(|spec| {
+            let csv = csv && spec.variant == Variant::Main;
+            fly_one(*spec, scenario_dir, &out_dir.join(spec.id()), csv)
+        })
         .collect()
 }
 

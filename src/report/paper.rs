@@ -30,7 +30,7 @@ pub struct PaperOptions {
     pub out_dir: PathBuf,
     /// Where `paper_*.toml` are (default: this crate's `scenarios/`).
     pub scenario_dir: PathBuf,
-    /// Write `timeseries.csv` for every run (≈ 5 MB each).
+    /// Write `timeseries.csv` for the four main runs (≈ 21 MB each).
     pub csv: bool,
     /// Also copy [`README_FIGURES`] and write [`README_SECTION_FILE`] into this directory; its
     /// path as given is used as the image-link prefix, so give it relative to the README.
@@ -151,10 +151,9 @@ fn write_readme_figures(
         let to = dir.join(format!("{}.png", f.stem));
         std::fs::copy(&from, &to).map_err(io(&to))?;
     }
-    let mut prefix = dir.display().to_string().replace('\\', "/");
-    if !prefix.ends_with('/') {
-        prefix.push('/');
-    }
+    let shown = dir.display().to_string().replace('\\', "/");
+    let shown = shown.trim_end_matches('/');
+    let prefix = format!("{shown}/");
     let section = dir.join(README_SECTION_FILE);
     std::fs::write(&section, readme_section(inputs, &chosen, &prefix)).map_err(io(&section))
 }
