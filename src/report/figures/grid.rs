@@ -102,7 +102,7 @@ impl GridFigure {
             .y_label_area_size(78)
             .build_cartesian_2d(self.x_range.clone(), y_range)?;
         let y_fmt = move |v: &f64| tick_label(*v, y_span);
-        let x_fmt = move |v: &f64| tick_label(*v, 2.0 * x_span);
+        let x_fmt = move |v: &f64| tick_label(*v, x_span);
         let mut mesh = chart.configure_mesh();
         mesh.y_desc(self.row_labels.get(row).map_or("", String::as_str))
             .light_line_style(TRANSPARENT)
