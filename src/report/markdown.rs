@@ -349,6 +349,13 @@ fn gyro_section(out: &mut String, gyro: &[GyroComparison]) {
             ],
         );
     }
+    let _ = writeln!(
+        out,
+        "\nThe BSMC rows' attitude differences follow the shape of BSMC's own ≈ 1.5 Hz attitude \
+         oscillation (see the roll/pitch and gyro-sign figures): the small extra torque seems \
+         mostly to shift that oscillation's phase. The fuzzy rows, which have no such \
+         oscillation, show the term's own effect."
+    );
     let _ = writeln!(out);
 }
 
