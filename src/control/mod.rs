@@ -34,7 +34,7 @@ pub use law::BacksteppingSmc;
 pub use model::{GyroSign, ModelTerms, NominalModel};
 pub use params::{
     BsmcGains, BsmcParams, FuzzyBsmcGains, FuzzyBsmcParams, FuzzyChannelGains, FuzzyReading,
-    GuardParams, PerChannel, SmcChannelGains,
+    GuardParams, IntegralGains, IntegralParams, PerChannel, SmcChannelGains,
 };
 pub use pid::{Pid, PidAxisGains, PidGains, PidParams};
 pub use reaching::{sign, ReachingLaw};

@@ -171,6 +171,55 @@ impl FuzzyBsmcGains {
     }
 }
 
+/// Integral action of one channel: the surface becomes `s = ė + α·e + λ·∫e` (e = x − x_d).
+///
+/// Not in the paper. The paper's law has no integral action, so a constant disturbance `d` (a
+/// missing 0.2 g of thrust, a CoM-offset torque) is met by a steady surface `s*` with
+/// `ν(s*) = −d` and a steady error `s*/α`. With the integral, the steady state needs `e = 0` and
+/// `λ·∫e = s*`: the integral term takes over the offset.
+///
+/// Linear design: with the reaching law's linear part `ṡ = −q·s` the error obeys the third
+/// order `(p + q)(p² + α·p + λ)`. `λ = α²/4` gives a double root at `−α/2` (critically damped,
+/// the fastest choice without oscillation of that factor); smaller λ splits it into a fast root
+/// near `−α` and a slow one near `−λ/α`, which then sets how long a disturbance takes to be
+/// integrated away.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegralGains {
+    /// Integral gain λ (≥ 0; 0 is the paper's law), 1/s².
+    pub lambda: f64,
+    /// Anti-windup clamp on `|λ·∫e|` (> 0 when λ > 0), surface units (rad/s or m/s). In steady
+    /// state the integral term equals `s*`, so it compensates a constant disturbance up to
+    /// `|ν(limit)|` (channel acceleration units).
+    pub limit: f64,
+}
+
+/// Integral gains of the six channels; every channel defaults to `λ = 0` (the paper's law).
+pub type IntegralParams = PerChannel<IntegralGains>;
+
+impl Default for IntegralParams {
+    fn default() -> Self {
+        Self::from_array([IntegralGains::default(); 6])
+    }
+}
+
+impl IntegralParams {
+    /// Checks every channel; `path` is where the table sits in the scenario.
+    pub fn validate(&self, path: &str) -> Result<(), ControlError> {
+        for (name, g) in self.named() {
+            check::non_negative(&format!("{path}.{name}.lambda"), g.lambda)?;
+            let limit = format!("{path}.{name}.limit");
+            if g.lambda > 0.0 {
+                // A zero limit would silently disable the integral the gain asks for.
+                check::positive(&limit, g.limit)?;
+            } else {
+                check::non_negative(&limit, g.limit)?;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// What the fuzzy term replaces (spec §10, A5).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -223,6 +272,8 @@ pub struct BsmcParams {
     pub desired_angle_derivatives: DesiredAngleDerivatives,
     /// Numerical guards.
     pub guards: GuardParams,
+    /// Integral sliding surface, per channel (default: none, the paper's law).
+    pub integral: IntegralParams,
 }
 
 /// Configuration of the fuzzy BSMC (`kind = "fuzzy_bsmc"`).
@@ -239,4 +290,6 @@ pub struct FuzzyBsmcParams {
     pub desired_angle_derivatives: DesiredAngleDerivatives,
     /// Numerical guards.
     pub guards: GuardParams,
+    /// Integral sliding surface, per channel (default: none, the paper's law).
+    pub integral: IntegralParams,
 }

@@ -123,6 +123,9 @@ mod tests {
             "[controller]\nkind = \"pid\"\n[controller.guards]\neps = 1.0\n",
             // A partial channel table is ambiguous (channel defaults differ): refused.
             "[controller]\nkind = \"bsmc\"\n[controller.gains.z]\nalpha = 1.0\n",
+            "[controller]\nkind = \"fuzzy_bsmc\"\n[controller.integral.z]\nlambda = 1.0\n",
+            "[controller]\nkind = \"bsmc\"\n[controller.integral.x]\nlambda = 1.0\nlimit = 1.0\nki = 1.0\n",
+            "[controller]\nkind = \"pid\"\n[controller.integral.x]\nlambda = 1.0\nlimit = 1.0\n",
         ] {
             assert!(parse(text).is_err(), "accepted:\n{text}");
         }
@@ -149,6 +152,12 @@ mod tests {
              "controller.desired_angle_derivatives.damping = 0 must be finite and > 0"),
             ("bsmc", "[controller.guards]\ntilt_cos_floor = 0.0\n",
              "controller.guards.tilt_cos_floor = 0 must be in (0, 1]"),
+            ("fuzzy_bsmc", "[controller.integral.z]\nlambda = 2.0\nlimit = 0.0\n",
+             "controller.integral.z.limit = 0 must be finite and > 0"),
+            ("bsmc", "[controller.integral.phi]\nlambda = -1.0\nlimit = 1.0\n",
+             "controller.integral.phi.lambda = -1 must be finite and >= 0"),
+            ("bsmc", "[controller.integral.y]\nlambda = 0.0\nlimit = nan\n",
+             "controller.integral.y.limit = NaN must be finite and >= 0"),
         ];
         for (kind, body, want) in cases {
             let spec = parse(&format!("[controller]\nkind = \"{kind}\"\n{body}")).unwrap();
@@ -168,6 +177,25 @@ mod tests {
             e.as_deref(),
             Some("controller.gains.theta.r = NaN must be in (0, 1]")
         );
+    }
+
+    #[test]
+    fn integral_table_parses_and_defaults_to_none() {
+        let spec = parse(
+            "[controller]\nkind = \"fuzzy_bsmc\"\n[controller.integral.z]\nlambda = 2.25\nlimit = 1.5\n",
+        )
+        .unwrap();
+        let ControllerSpec::FuzzyBsmc(p) = &spec else {
+            panic!("wrong kind: {spec:?}")
+        };
+        assert_eq!((p.integral.z.lambda, p.integral.z.limit), (2.25, 1.5));
+        assert_eq!(p.integral.x, Default::default());
+        assert!(spec.build(paper_model()).is_ok());
+        let plain = parse("[controller]\nkind = \"bsmc\"\n").unwrap();
+        let ControllerSpec::Bsmc(p) = plain else {
+            panic!("wrong kind")
+        };
+        assert!(p.integral.map(|g| g.lambda).iter().all(|l| *l == 0.0));
     }
 
     #[test]
