@@ -23,6 +23,7 @@ pub mod actuation;
 pub mod airframe;
 pub mod campaign;
 pub mod control;
+mod input;
 pub mod metrics;
 pub mod outcome;
 pub mod plant;

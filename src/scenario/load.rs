@@ -24,11 +24,29 @@ pub struct Scenario {
     pub warnings: Vec<String>,
 }
 
+/// The largest scenario file quadlab reads, bytes. A scenario is a page of TOML (a long
+/// waypoint list a few hundred kilobytes); a bigger file is a mistake, refused before it is read
+/// into memory.
+pub const MAX_SCENARIO_BYTES: u64 = 4 * 1024 * 1024;
+
 /// Loads and validates a scenario file, applying `overrides` (`key.path=value`) first.
 pub fn load_scenario(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+    let invalid = |message: String| ScenarioError::Invalid {
         path: path.to_path_buf(),
-        source,
+        field: "file".into(),
+        message,
+    };
+    let bytes = crate::input::read_limited(path, MAX_SCENARIO_BYTES).map_err(|e| match e {
+        crate::input::ReadLimitedError::Io(source) => ScenarioError::Read {
+            path: path.to_path_buf(),
+            source,
+        },
+        crate::input::ReadLimitedError::TooLarge { limit } => {
+            invalid(format!("larger than {limit} bytes: not a scenario"))
+        }
+    })?;
+    let text = crate::input::utf8_or_line(bytes).map_err(|(line, column, message)| {
+        invalid(format!("line {line}, column {column}: {message}"))
     })?;
     parse_scenario(&text, path, overrides)
 }
@@ -122,12 +140,10 @@ fn apply_override(root: &mut toml::Table, assignment: &str) -> Result<(), Scenar
             node.insert(seg.to_string(), value);
             return Ok(());
         }
-        let next_is_index = segments[i + 1].parse::<usize>().is_ok();
         let entry = node
             .entry(seg.to_string())
             .or_insert_with(|| toml::Value::Table(Default::default()));
-        if next_is_index {
-            let index: usize = segments[i + 1].parse().expect("checked numeric");
+        if let Ok(index) = segments[i + 1].parse::<usize>() {
             let array = entry
                 .as_array_mut()
                 .ok_or_else(|| fail(format!("`{seg}` is not an array")))?;

@@ -8,7 +8,7 @@ mod schema;
 mod validate;
 
 pub use error::ScenarioError;
-pub use load::{describe_toml_error, load_scenario, parse_scenario, Scenario};
+pub use load::{describe_toml_error, load_scenario, parse_scenario, Scenario, MAX_SCENARIO_BYTES};
 pub use mismatch::apply as apply_mismatch;
 pub use schema::*;
 
