@@ -1,13 +1,16 @@
 //! Airframes: URDF (plus quadlab's rotor/motor/aero extension or a sidecar) → [`AirframeModel`].
 
+mod attributes;
 mod error;
 mod extension;
 mod mass;
 mod model;
 mod urdf;
+mod xml_guard;
 
 pub use error::AirframeError;
 pub use extension::{AeroEntry, AirframeExtension, MotorEntry, PropellerEntry, RotorEntry};
 pub use mass::{check_inertia, merge, LinkMass, TRIANGLE_SLACK};
 pub use model::*;
-pub use urdf::{load_airframe, parse_airframe, LoadedAirframe};
+pub use urdf::{load_airframe, parse_airframe, LoadedAirframe, MAX_URDF_BYTES};
+pub use xml_guard::MAX_XML_DEPTH;

@@ -3,13 +3,15 @@
 //!
 //! Like Drake's parser, this reads the file and checks what it got; it is not part of the plant.
 
+use super::attributes::check_attributes;
 use super::error::AirframeError;
 use super::extension::AirframeExtension;
 use super::mass::{check_inertia, merge, LinkMass};
 use super::model::*;
+use super::xml_guard::check_nesting;
 use crate::types::MAX_ROTORS;
 use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 /// A loaded airframe and what the loader noticed but accepted.
@@ -21,24 +23,35 @@ pub struct LoadedAirframe {
     pub warnings: Vec<String>,
 }
 
+/// The largest URDF file quadlab reads, bytes. A multirotor's URDF is a few kilobytes (meshes
+/// live in files of their own); anything this big is not an airframe description, and refusing
+/// it up front keeps a stray multi-gigabyte file from being read into memory.
+pub const MAX_URDF_BYTES: u64 = 16 * 1024 * 1024;
+
 /// Loads an airframe from a URDF file, with an optional sidecar TOML whose sections override
 /// the URDF's `<quadlab>` element (or supply it, for a URDF written elsewhere).
 pub fn load_airframe(
     urdf_path: &Path,
     sidecar: Option<&Path>,
 ) -> Result<LoadedAirframe, AirframeError> {
-    let bytes = std::fs::read(urdf_path).map_err(|source| AirframeError::Read {
-        path: urdf_path.to_path_buf(),
-        source,
+    let bytes = crate::input::read_limited(urdf_path, MAX_URDF_BYTES).map_err(|e| match e {
+        crate::input::ReadLimitedError::Io(source) => AirframeError::Read {
+            path: urdf_path.to_path_buf(),
+            source,
+        },
+        crate::input::ReadLimitedError::TooLarge { limit } => AirframeError::invalid(
+            urdf_path,
+            None,
+            "file",
+            format!("larger than {limit} bytes: not a URDF airframe"),
+        ),
     })?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let upto = &e.as_bytes()[..e.utf8_error().valid_up_to()];
-        let line = 1 + upto.iter().filter(|&&b| b == b'\n').count() as u32;
+    let text = crate::input::utf8_or_line(bytes).map_err(|(line, column, message)| {
         AirframeError::Xml {
             path: urdf_path.to_path_buf(),
             line,
-            column: 1,
-            message: format!("not valid UTF-8 ({})", e.utf8_error()),
+            column,
+            message,
         }
     })?;
     parse_airframe(&text, urdf_path, sidecar)
@@ -50,6 +63,14 @@ pub fn parse_airframe(
     path: &Path,
     sidecar: Option<&Path>,
 ) -> Result<LoadedAirframe, AirframeError> {
+    check_nesting(text).map_err(|r| {
+        AirframeError::invalid(
+            path,
+            Some(r.line),
+            format!("column {}", r.column),
+            format!("{}: refused before parsing", r.message),
+        )
+    })?;
     let doc = roxmltree::Document::parse(text).map_err(|e| {
         let pos = e.pos();
         AirframeError::Xml {
@@ -67,6 +88,7 @@ pub fn parse_airframe(
             "the root element of a URDF must be <robot>",
         ));
     }
+    check_attributes(&doc, path)?;
     let mut ext = AirframeExtension::from_urdf_document(&doc, path)?;
     if let Some(sidecar) = sidecar {
         ext = ext.overridden_by(AirframeExtension::from_sidecar(sidecar)?);
@@ -75,9 +97,16 @@ pub fn parse_airframe(
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
+    let mut link_nodes = HashMap::new();
+    for node in doc.root_element().children() {
+        if let Some(name) = node.attribute("name").filter(|_| node.has_tag_name("link")) {
+            link_nodes.entry(name).or_insert(node);
+        }
+    }
     Builder {
         path,
         doc: &doc,
+        link_nodes,
         robot: &robot,
         warnings: Vec::new(),
     }
@@ -87,21 +116,21 @@ pub fn parse_airframe(
 struct Builder<'a, 'input> {
     path: &'a Path,
     doc: &'a roxmltree::Document<'input>,
+    /// `<link>` elements by name (the first of each name), so that per-link look-ups stay
+    /// cheap on a file with very many links.
+    link_nodes: HashMap<&'a str, roxmltree::Node<'a, 'input>>,
     robot: &'a urdf_rs::Robot,
     warnings: Vec<String>,
 }
 
-impl Builder<'_, '_> {
+impl<'a, 'input> Builder<'a, 'input> {
     fn line_of_link(&self, name: &str) -> Option<u32> {
         self.link_node(name)
             .map(|n| self.doc.text_pos_at(n.range().start).row)
     }
 
-    fn link_node(&self, name: &str) -> Option<roxmltree::Node<'_, '_>> {
-        self.doc
-            .root_element()
-            .children()
-            .find(|n| n.has_tag_name("link") && n.attribute("name") == Some(name))
+    fn link_node(&self, name: &str) -> Option<roxmltree::Node<'a, 'input>> {
+        self.link_nodes.get(name).copied()
     }
 
     fn invalid(&self, link: &str, element: &str, message: impl Into<String>) -> AirframeError {
@@ -140,7 +169,7 @@ impl Builder<'_, '_> {
 
     /// The one link that is nobody's child.
     fn root_link(&self) -> Result<String, AirframeError> {
-        let children: Vec<&str> = self
+        let children: HashSet<&str> = self
             .robot
             .joints
             .iter()
@@ -173,13 +202,24 @@ impl Builder<'_, '_> {
         }
     }
 
-    /// Every link's pose in the root-link frame, walking the joint tree.
+    /// Every link's pose in the root-link frame, walking the joint tree from the root.
+    ///
+    /// The tree is checked on the way, so that later stages may look up any link's pose: link
+    /// names are unique, joints name existing links, no link has two parents, and every link
+    /// hangs from the root (a cycle of joints apart from the root would leave links unplaced).
     fn link_poses(&self) -> Result<HashMap<String, Isometry3<f64>>, AirframeError> {
+        let mut names = HashSet::new();
+        for l in &self.robot.links {
+            if !names.insert(l.name.as_str()) {
+                return Err(self.invalid(&l.name, "", "two links have this name"));
+            }
+        }
         let root = self.root_link()?;
-        let names: Vec<&str> = self.robot.links.iter().map(|l| l.name.as_str()).collect();
+        let mut parent_of: HashMap<&str, &str> = HashMap::new();
+        let mut joints_from: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
         for j in &self.robot.joints {
             for (role, link) in [("parent", &j.parent.link), ("child", &j.child.link)] {
-                if !names.contains(&link.as_str()) {
+                if !names.contains(link.as_str()) {
                     return Err(AirframeError::invalid(
                         self.path,
                         None,
@@ -188,27 +228,48 @@ impl Builder<'_, '_> {
                     ));
                 }
             }
+            if let Some(other) = parent_of.insert(&j.child.link, &j.parent.link) {
+                return Err(AirframeError::invalid(
+                    self.path,
+                    None,
+                    format!("joint \"{}\" <child link>", j.name),
+                    format!(
+                        "link \"{}\" is already the child of link \"{other}\": a URDF is a tree",
+                        j.child.link
+                    ),
+                ));
+            }
+            joints_from.entry(&j.parent.link).or_default().push(j);
         }
         let mut poses = HashMap::new();
-        poses.insert(root, Isometry3::identity());
-        // Each pass places the joints whose parent is placed; a tree needs at most |joints| passes.
-        for _ in 0..=self.robot.joints.len() {
-            for j in &self.robot.joints {
-                if poses.contains_key(&j.child.link) {
-                    continue;
-                }
-                if let Some(parent) = poses.get(&j.parent.link).copied() {
-                    let origin = pose(&j.origin).ok_or_else(|| {
-                        AirframeError::invalid(
-                            self.path,
-                            None,
-                            format!("joint \"{}\" <origin>", j.name),
-                            "non-finite xyz or rpy",
-                        )
-                    })?;
-                    poses.insert(j.child.link.clone(), parent * origin);
-                }
+        poses.insert(root.clone(), Isometry3::identity());
+        let mut todo = vec![root];
+        while let Some(parent) = todo.pop() {
+            let x_root_parent = poses[&parent];
+            for j in joints_from.get(parent.as_str()).into_iter().flatten() {
+                let origin = pose(&j.origin).ok_or_else(|| {
+                    AirframeError::invalid(
+                        self.path,
+                        None,
+                        format!("joint \"{}\" <origin>", j.name),
+                        "non-finite xyz or rpy",
+                    )
+                })?;
+                poses.insert(j.child.link.clone(), x_root_parent * origin);
+                todo.push(j.child.link.clone());
             }
+        }
+        if let Some(lost) = self
+            .robot
+            .links
+            .iter()
+            .find(|l| !poses.contains_key(&l.name))
+        {
+            return Err(self.invalid(
+                &lost.name,
+                "",
+                "not connected to the root link (its joints form a cycle)",
+            ));
         }
         Ok(poses)
     }
@@ -267,6 +328,14 @@ impl Builder<'_, '_> {
             });
         }
         let total = merge(&parts);
+        if !(total.mass.is_finite() && total.com.iter().all(|v| v.is_finite())) {
+            return Err(AirframeError::invalid(
+                self.path,
+                None,
+                "merged mass properties",
+                "the total mass or the centre of mass is not finite (values too large?)",
+            ));
+        }
         check_inertia(&total.inertia).map_err(|msg| {
             AirframeError::invalid(self.path, None, "merged mass properties", msg)
         })?;
@@ -359,6 +428,13 @@ impl Builder<'_, '_> {
                 let origin = pose(&c.origin)
                     .ok_or_else(|| self.invalid(&link.name, &element, "non-finite xyz or rpy"))?;
                 let x = poses[&link.name] * origin;
+                if !x.translation.vector.iter().all(|v| v.is_finite()) {
+                    return Err(self.invalid(
+                        &link.name,
+                        &element,
+                        "its position is not finite (origins too large?)",
+                    ));
+                }
                 let positive = |v: f64, what: &str| {
                     if v.is_finite() && v > 0.0 {
                         Ok(v)
@@ -534,6 +610,10 @@ fn check_rotor_layout(rotors: &[RotorGeometry]) -> Result<(), String> {
         .iter()
         .map(|r| Vector3::new(r.p_b.x, r.p_b.y, 0.0))
         .collect();
+    // A non-finite position would keep the eigen-solver below from converging.
+    if arms.iter().any(|a| !a.iter().all(|v| v.is_finite())) {
+        return Err("a rotor position is not finite (origins too large?)".into());
+    }
     let longest = arms.iter().map(|a| a.norm()).fold(0.0, f64::max);
     if longest < 1e-6 {
         return Err(
