@@ -3,10 +3,12 @@
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use quadlab::actuation::Mixer;
+use quadlab::airframe::load_airframe;
 use quadlab::runner::{format_summary_table, run_scenario, RunOptions};
 use quadlab::scenario::load_scenario;
 use quadlab::telemetry::RerunMode;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// quadlab — fly quadrotor controllers in a rapier3d simulation and measure how well and how
@@ -44,11 +46,16 @@ enum Command {
         #[arg(long)]
         no_progress: bool,
     },
-    /// Validate scenario files without flying them (exit 2 on the first bad one).
+    /// Validate scenario files without flying them (exit 2 on the first bad one). A `.urdf`
+    /// file is checked as an airframe on its own: loaded, and its rotors mixed.
     Check {
-        /// Scenario TOML files.
+        /// Scenario TOML files, or URDF airframes (`.urdf`).
         #[arg(required = true)]
         scenarios: Vec<PathBuf>,
+        /// Sidecar TOML for the URDF files given (rotors and coefficients of a URDF without a
+        /// `<quadlab>` element).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
     },
 }
 
@@ -66,6 +73,19 @@ fn main() -> ExitCode {
 fn bad_input(e: impl std::fmt::Display) -> ExitCode {
     eprintln!("error: {e}");
     ExitCode::from(2)
+}
+
+fn is_urdf(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+}
+
+/// What `check` does with a scenario's airframe, for a URDF alone: load it and build its mixer.
+/// The warnings on success, the message (naming the file) on failure.
+fn check_airframe(path: &Path, sidecar: Option<&Path>) -> Result<Vec<String>, String> {
+    let loaded = load_airframe(path, sidecar).map_err(|e| e.to_string())?;
+    Mixer::new(&loaded.model).map_err(|e| format!("{}: rotor mixing: {e}", path.display()))?;
+    Ok(loaded.warnings)
 }
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
@@ -109,12 +129,19 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 ExitCode::from(1)
             })
         }
-        Command::Check { scenarios } => {
+        Command::Check { scenarios, sidecar } => {
             for path in &scenarios {
-                match load_scenario(path, &[]) {
-                    Ok(s) => {
+                let checked = if is_urdf(path) {
+                    check_airframe(path, sidecar.as_deref())
+                } else {
+                    load_scenario(path, &[])
+                        .map(|s| s.warnings)
+                        .map_err(|e| e.to_string())
+                };
+                match checked {
+                    Ok(warnings) => {
                         println!("ok       {}", path.display());
-                        for w in &s.warnings {
+                        for w in &warnings {
                             println!("warning  {}: {w}", path.display());
                         }
                     }
