@@ -112,7 +112,7 @@ pub fn fly(
         .rates
         .schedule()
         .map_err(|e| TelemetryError::Other(e.to_string()))?;
-    let mut state = Tick::new(&mut setup, schedule);
+    let mut state = Tick::new(&mut setup, schedule)?;
     let reference_path = sample_reference_path(setup.trajectory.as_ref(), setup.duration_s);
     let info = FlightInfo {
         name: &setup.name,
@@ -177,7 +177,11 @@ struct Tick {
 }
 
 impl Tick {
-    fn new(setup: &mut FlightSetup, schedule: Schedule) -> Tick {
+    fn new(setup: &mut FlightSetup, schedule: Schedule) -> Result<Tick, TelemetryError> {
+        // The scenario layer has already built a mixer from this airframe; a setup assembled
+        // by hand may not have, and is refused rather than flown.
+        let mixer = Mixer::new(&setup.nominal_airframe)
+            .map_err(|e| TelemetryError::Other(format!("flight setup: {e}")))?;
         let dt = setup.rates.dt();
         let plant_params = PlantParams {
             dt,
@@ -201,11 +205,9 @@ impl Tick {
         pending_faults.sort_by(|a, b| a.at_s.total_cmp(&b.at_s));
         pending_faults.reverse();
         setup.controller.reset();
-        Tick {
+        Ok(Tick {
             plant,
-            // The scenario layer has already built a mixer from this airframe successfully.
-            mixer: Mixer::new(&setup.nominal_airframe)
-                .expect("mixer validated by the scenario layer"),
+            mixer,
             wanted: motors.speeds().clone(),
             motors,
             sensors: SensorSuite::new(setup.sensors, delay_steps),
@@ -219,7 +221,7 @@ impl Tick {
             sensed: None,
             pending_faults,
             stats: FlightStats::default(),
-        }
+        })
     }
 
     fn run(
@@ -303,19 +305,23 @@ impl Tick {
     }
 
     fn apply_faults(&mut self, recorders: &mut [&mut dyn Recorder]) -> Result<(), TelemetryError> {
-        while self
-            .pending_faults
-            .last()
-            .is_some_and(|f| f.at_s <= self.t + 0.5 * self.dt)
-        {
-            let fault = self.pending_faults.pop().expect("checked non-empty");
+        let due = self.t + 0.5 * self.dt;
+        while let Some(fault) = self.pending_faults.pop_if(|f| f.at_s <= due) {
+            // Rotors are 1-based and validated; a rotor 0 from a hand-made setup does nothing.
             match &fault.kind {
                 FaultKind::RotorThrustLoss { rotor, fraction } => {
-                    if let Some(s) = self.thrust_scale.get_mut(rotor - 1) {
+                    if let Some(s) = rotor
+                        .checked_sub(1)
+                        .and_then(|i| self.thrust_scale.get_mut(i))
+                    {
                         *s = 1.0 - fraction;
                     }
                 }
-                FaultKind::MotorStuck { rotor } => self.motors.set_stuck(rotor - 1),
+                FaultKind::MotorStuck { rotor } => {
+                    if let Some(i) = rotor.checked_sub(1) {
+                        self.motors.set_stuck(i)
+                    }
+                }
                 FaultKind::SensorDropout { duration_s } => {
                     self.sensors.drop_out_until(self.t + duration_s)
                 }
