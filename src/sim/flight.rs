@@ -234,6 +234,11 @@ impl Tick {
             self.t = k as f64 * self.dt;
             let truth = self.plant.truth();
             if let Some(outcome) = self.check(&truth, setup) {
+                if self.sensed.is_none() {
+                    // Ended before the first sample (a start outside the envelope or beyond
+                    // the speed bounds): the last logged row still needs a measurement.
+                    self.sensors.push_truth(&truth, self.motors.speeds());
+                }
                 self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
                 return Ok(outcome);
             }
@@ -242,10 +247,15 @@ impl Tick {
             if self.schedule.sensor_due(k) || self.sensed.is_none() {
                 self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
             }
-            if self.schedule.control_due(k) {
-                self.control(setup);
-            }
+            // The wind does not depend on the controller: sampled first so that a flight ending
+            // at the control update logs it too.
             let wind_w = setup.wind.velocity(self.t, &truth.p_w);
+            if self.schedule.control_due(k) {
+                if let Some(outcome) = self.control(setup) {
+                    self.log(k, &truth, wind_w, setup, recorders, true)?;
+                    return Ok(outcome);
+                }
+            }
             if k == self.n_steps {
                 self.log(k, &truth, wind_w, setup, recorders, true)?;
                 break;
@@ -336,7 +346,9 @@ impl Tick {
         Ok(())
     }
 
-    fn control(&mut self, setup: &mut FlightSetup) {
+    /// One controller update. A non-finite command ends the flight: the mixer would clip a NaN
+    /// rotor speed to zero and the vehicle would fall while the run reported `completed`.
+    fn control(&mut self, setup: &mut FlightSetup) -> Option<Outcome> {
         let sensed = self.sensed.as_ref().expect("sampled before control");
         let reference = setup.trajectory.at(self.t);
         self.command = setup.controller.update(self.t, sensed, &reference);
@@ -344,9 +356,24 @@ impl Tick {
         self.stats
             .guards
             .accumulate(&self.command.diagnostics.guards);
+        if self.command.u.iter().any(|u| !u.is_finite()) {
+            let cause = if sensed.paper_state().iter().all(|x| x.is_finite()) {
+                "from a finite sensed state"
+            } else {
+                "the sensed state is non-finite"
+            };
+            return Some(Outcome::Diverged {
+                t: self.t,
+                reason: format!(
+                    "non-finite controller command U = {:?} ({cause})",
+                    self.command.u
+                ),
+            });
+        }
         let out = self.mixer.speeds(&self.command.u);
         self.stats.mixer_clipped += out.clipped as u64;
         self.wanted = out.speeds;
+        None
     }
 
     fn physics_step(
