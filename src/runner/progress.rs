@@ -35,7 +35,7 @@ impl Recorder for ProgressRecorder {
     fn record(&mut self, record: &StepRecord) -> Result<(), TelemetryError> {
         if let Some(bar) = &self.bar {
             let ms = (record.t * 1000.0).round() as u64;
-            if ms % 100 == 0 {
+            if ms.is_multiple_of(100) {
                 bar.set_position(ms);
                 bar.set_message(format!("{:.1} s", record.t));
             }

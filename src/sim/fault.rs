@@ -30,7 +30,7 @@ pub enum FaultKind {
 /// A fault and when it happens. In TOML one `[[fault]]` table: `at_s`, `kind` and the kind's
 /// fields side by side.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "FaultEntry", into = "FaultEntry")]
+#[serde(from = "FaultEntry", into = "FaultEntry")]
 pub struct Fault {
     /// Simulation time of the fault, s.
     pub at_s: f64,
@@ -61,10 +61,9 @@ enum FaultEntry {
     },
 }
 
-impl TryFrom<FaultEntry> for Fault {
-    type Error = std::convert::Infallible;
-    fn try_from(e: FaultEntry) -> Result<Fault, Self::Error> {
-        Ok(match e {
+impl From<FaultEntry> for Fault {
+    fn from(e: FaultEntry) -> Fault {
+        match e {
             FaultEntry::RotorThrustLoss {
                 at_s,
                 rotor,
@@ -85,7 +84,7 @@ impl TryFrom<FaultEntry> for Fault {
                 at_s,
                 kind: FaultKind::SensorNan,
             },
-        })
+        }
     }
 }
 
