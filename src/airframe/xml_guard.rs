@@ -124,7 +124,7 @@ mod tests {
         );
         let r = check_nesting(&text).unwrap_err();
         assert_eq!(r.line, 2);
-        assert_eq!(r.column, 1 + 3 * (MAX_XML_DEPTH - 1));
+        assert_eq!(r.column as usize, 1 + 3 * (MAX_XML_DEPTH - 1));
         assert!(r.message.contains("nested more than 64"), "{}", r.message);
     }
 
