@@ -4,6 +4,8 @@
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use quadlab::actuation::Mixer;
+use quadlab::airframe::load_airframe;
 use quadlab::campaign::{
     format_campaign_table, load_campaign, merge_results, run_campaign, CampaignError,
     CampaignOptions, Shard,
@@ -13,7 +15,7 @@ use quadlab::runner::{format_summary_table, run_scenario, RunOptions};
 use quadlab::scenario::load_scenario;
 use quadlab::sim::FlightResult;
 use quadlab::telemetry::RerunMode;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// quadlab — fly quadrotor controllers in a rapier3d simulation and measure how well and how
@@ -114,11 +116,16 @@ enum Command {
         #[arg(long)]
         no_csv: bool,
     },
-    /// Validate scenario files without flying them (exit 2 on the first bad one).
+    /// Validate scenario files without flying them (exit 2 on the first bad one). A `.urdf`
+    /// file is checked as an airframe on its own: loaded, and its rotors mixed.
     Check {
-        /// Scenario TOML files.
+        /// Scenario TOML files, or URDF airframes (`.urdf`).
         #[arg(required = true)]
         scenarios: Vec<PathBuf>,
+        /// Sidecar TOML for the URDF files given (rotors and coefficients of a URDF without a
+        /// `<quadlab>` element).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
     },
 }
 
@@ -145,6 +152,19 @@ fn campaign_error(e: CampaignError) -> Result<ExitCode> {
     } else {
         Err(e.into())
     }
+}
+
+fn is_urdf(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+}
+
+/// What `check` does with a scenario's airframe, for a URDF alone: load it and build its mixer.
+/// The warnings on success, the message (naming the file) on failure.
+fn check_airframe(path: &Path, sidecar: Option<&Path>) -> Result<Vec<String>, String> {
+    let loaded = load_airframe(path, sidecar).map_err(|e| e.to_string())?;
+    Mixer::new(&loaded.model).map_err(|e| format!("{}: rotor mixing: {e}", path.display()))?;
+    Ok(loaded.warnings)
 }
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
@@ -361,12 +381,19 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             println!("report     {}", report.report_path.display());
             Ok(ExitCode::SUCCESS)
         }
-        Command::Check { scenarios } => {
+        Command::Check { scenarios, sidecar } => {
             for path in &scenarios {
-                match load_scenario(path, &[]) {
-                    Ok(s) => {
+                let checked = if is_urdf(path) {
+                    check_airframe(path, sidecar.as_deref())
+                } else {
+                    load_scenario(path, &[])
+                        .map(|s| s.warnings)
+                        .map_err(|e| e.to_string())
+                };
+                match checked {
+                    Ok(warnings) => {
                         println!("ok       {}", path.display());
-                        for w in &s.warnings {
+                        for w in &warnings {
                             println!("warning  {}: {w}", path.display());
                         }
                     }

@@ -112,7 +112,7 @@ pub fn fly(
         .rates
         .schedule()
         .map_err(|e| TelemetryError::Other(e.to_string()))?;
-    let mut state = Tick::new(&mut setup, schedule);
+    let mut state = Tick::new(&mut setup, schedule)?;
     let reference_path = sample_reference_path(setup.trajectory.as_ref(), setup.duration_s);
     let info = FlightInfo {
         name: &setup.name,
@@ -177,7 +177,11 @@ struct Tick {
 }
 
 impl Tick {
-    fn new(setup: &mut FlightSetup, schedule: Schedule) -> Tick {
+    fn new(setup: &mut FlightSetup, schedule: Schedule) -> Result<Tick, TelemetryError> {
+        // The scenario layer has already built a mixer from this airframe; a setup assembled
+        // by hand may not have, and is refused rather than flown.
+        let mixer = Mixer::new(&setup.nominal_airframe)
+            .map_err(|e| TelemetryError::Other(format!("flight setup: {e}")))?;
         let dt = setup.rates.dt();
         let plant_params = PlantParams {
             dt,
@@ -201,11 +205,9 @@ impl Tick {
         pending_faults.sort_by(|a, b| a.at_s.total_cmp(&b.at_s));
         pending_faults.reverse();
         setup.controller.reset();
-        Tick {
+        Ok(Tick {
             plant,
-            // The scenario layer has already built a mixer from this airframe successfully.
-            mixer: Mixer::new(&setup.nominal_airframe)
-                .expect("mixer validated by the scenario layer"),
+            mixer,
             wanted: motors.speeds().clone(),
             motors,
             sensors: SensorSuite::new(setup.sensors, delay_steps),
@@ -219,7 +221,7 @@ impl Tick {
             sensed: None,
             pending_faults,
             stats: FlightStats::default(),
-        }
+        })
     }
 
     fn run(
@@ -232,6 +234,11 @@ impl Tick {
             self.t = k as f64 * self.dt;
             let truth = self.plant.truth();
             if let Some(outcome) = self.check(&truth, setup) {
+                if self.sensed.is_none() {
+                    // Ended before the first sample (a start outside the envelope or beyond
+                    // the speed bounds): the last logged row still needs a measurement.
+                    self.sensors.push_truth(&truth, self.motors.speeds());
+                }
                 self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
                 return Ok(outcome);
             }
@@ -240,13 +247,15 @@ impl Tick {
             if self.schedule.sensor_due(k) || self.sensed.is_none() {
                 self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
             }
+            // The wind does not depend on the controller: sampled first so that a flight ending
+            // at the control update logs it too.
+            let wind_w = setup.wind.velocity(self.t, &truth.p_w);
             if self.schedule.control_due(k) {
-                if let Err(reason) = self.control(setup) {
-                    self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
-                    return Ok(Outcome::Diverged { t: self.t, reason });
+                if let Some(outcome) = self.control(setup) {
+                    self.log(k, &truth, wind_w, setup, recorders, true)?;
+                    return Ok(outcome);
                 }
             }
-            let wind_w = setup.wind.velocity(self.t, &truth.p_w);
             if k == self.n_steps {
                 self.log(k, &truth, wind_w, setup, recorders, true)?;
                 break;
@@ -306,19 +315,23 @@ impl Tick {
     }
 
     fn apply_faults(&mut self, recorders: &mut [&mut dyn Recorder]) -> Result<(), TelemetryError> {
-        while self
-            .pending_faults
-            .last()
-            .is_some_and(|f| f.at_s <= self.t + 0.5 * self.dt)
-        {
-            let fault = self.pending_faults.pop().expect("checked non-empty");
+        let due = self.t + 0.5 * self.dt;
+        while let Some(fault) = self.pending_faults.pop_if(|f| f.at_s <= due) {
+            // Rotors are 1-based and validated; a rotor 0 from a hand-made setup does nothing.
             match &fault.kind {
                 FaultKind::RotorThrustLoss { rotor, fraction } => {
-                    if let Some(s) = self.thrust_scale.get_mut(rotor - 1) {
+                    if let Some(s) = rotor
+                        .checked_sub(1)
+                        .and_then(|i| self.thrust_scale.get_mut(i))
+                    {
                         *s = 1.0 - fraction;
                     }
                 }
-                FaultKind::MotorStuck { rotor } => self.motors.set_stuck(rotor - 1),
+                FaultKind::MotorStuck { rotor } => {
+                    if let Some(i) = rotor.checked_sub(1) {
+                        self.motors.set_stuck(i)
+                    }
+                }
                 FaultKind::SensorDropout { duration_s } => {
                     self.sensors.drop_out_until(self.t + duration_s)
                 }
@@ -333,9 +346,9 @@ impl Tick {
         Ok(())
     }
 
-    /// One controller update; a non-finite command (from non-finite measurements or a law
-    /// that blew up) ends the flight rather than being clipped into a quiet zero.
-    fn control(&mut self, setup: &mut FlightSetup) -> Result<(), String> {
+    /// One controller update. A non-finite command ends the flight: the mixer would clip a NaN
+    /// rotor speed to zero and the vehicle would fall while the run reported `completed`.
+    fn control(&mut self, setup: &mut FlightSetup) -> Option<Outcome> {
         let sensed = self.sensed.as_ref().expect("sampled before control");
         let reference = setup.trajectory.at(self.t);
         self.command = setup.controller.update(self.t, sensed, &reference);
@@ -344,21 +357,23 @@ impl Tick {
             .guards
             .accumulate(&self.command.diagnostics.guards);
         if self.command.u.iter().any(|u| !u.is_finite()) {
-            let from_sensors = sensed.paper_state().iter().any(|v| !v.is_finite());
-            return Err(format!(
-                "the controller produced a non-finite command U = {:?}{}",
-                self.command.u,
-                if from_sensors {
-                    " from non-finite measurements"
-                } else {
-                    ""
-                }
-            ));
+            let cause = if sensed.paper_state().iter().all(|x| x.is_finite()) {
+                "from a finite sensed state"
+            } else {
+                "the sensed state is non-finite"
+            };
+            return Some(Outcome::Diverged {
+                t: self.t,
+                reason: format!(
+                    "non-finite controller command U = {:?} ({cause})",
+                    self.command.u
+                ),
+            });
         }
         let out = self.mixer.speeds(&self.command.u);
         self.stats.mixer_clipped += out.clipped as u64;
         self.wanted = out.speeds;
-        Ok(())
+        None
     }
 
     fn physics_step(
