@@ -140,18 +140,12 @@ fn same_seed_in_two_processes_gives_identical_bytes() {
 }
 
 /// A campaign gives the same results whatever the number of worker threads.
-///
-/// Ignored: `quadlab campaign` is being written on another branch (feat/campaign) and does
-/// not exist here yet. Written against its planned interface,
-/// `quadlab campaign FILE --jobs N --flights 8 --out DIR` writing `DIR/results.jsonl`; remove
-/// the `#[ignore]` when it lands.
 #[test]
-#[ignore = "needs `quadlab campaign` (feat/campaign)"]
 fn a_campaign_with_one_and_two_threads_gives_identical_results() {
     let run = |jobs: &str, dir: &Path| {
         let out = Command::new(env!("CARGO_BIN_EXE_quadlab"))
             .arg("campaign")
-            .arg(scenario_file())
+            .arg(common::root().join("scenarios/campaigns/standard_mismatch_fuzzy.toml"))
             .args(["--jobs", jobs, "--flights", "8", "--out"])
             .arg(dir)
             .output()
