@@ -378,16 +378,16 @@ mod tests {
             ];
             let dt = self.last_t.map_or(0.0, |last| t - last);
             self.last_t = Some(t);
-            for c in 0..6 {
+            for (c, &z) in z.iter().enumerate() {
                 let IntegralGains { lambda, limit } = self.gains[c];
                 if lambda == 0.0 {
                     continue;
                 }
-                let unclamped = self.value[c] + z[c] * dt;
+                let unclamped = self.value[c] + z * dt;
                 let bound = limit / lambda;
-                let held = unclamped.abs() >= bound && z[c] * unclamped > 0.0;
+                let held = unclamped.abs() >= bound && z * unclamped > 0.0;
                 self.value[c] = unclamped.clamp(-bound, bound);
-                self.rate[c] = if held { 0.0 } else { z[c] };
+                self.rate[c] = if held { 0.0 } else { z };
             }
         }
 
@@ -633,10 +633,12 @@ mod tests {
 
     #[test]
     fn reset_clears_the_integrals() {
-        let mut integral = IntegralParams::default();
-        integral.z = IntegralGains {
-            lambda: 2.0,
-            limit: 10.0,
+        let integral = IntegralParams {
+            z: IntegralGains {
+                lambda: 2.0,
+                limit: 10.0,
+            },
+            ..IntegralParams::default()
         };
         let params = FuzzyBsmcParams {
             integral,
