@@ -183,6 +183,11 @@ impl FuzzyBsmcGains {
 /// the fastest choice without oscillation of that factor); smaller λ splits it into a fast root
 /// near `−α` and a slow one near `−λ/α`, which then sets how long a disturbance takes to be
 /// integrated away.
+///
+/// The price is step overshoot: the integrator starts at 0 and, with no disturbance, ends at
+/// 0, so `∫e` over a step from rest nets to zero and the error must cross zero. On the paper
+/// STEP with λ = α²/4 in x, y the fuzzy BSMC overshoots ≈ 25 % and settles in ≈ 8.6 s (3.5 s
+/// without); a smaller λ trades overshoot for an even slower tail, so no λ gives both back.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegralGains {
