@@ -1,7 +1,7 @@
 //! One flight: the physics tick of DESIGN.md, from t = 0 to the end, ending in an [`Outcome`].
 
 use super::fault::{Fault, FaultKind};
-use super::schedule::{Rates, Schedule};
+use super::schedule::{RateError, Rates, Schedule};
 use crate::actuation::{rotor_wrench, Mixer, MotorBank, MotorKind};
 use crate::airframe::AirframeModel;
 use crate::control::Controller;
@@ -104,16 +104,17 @@ const MAX_BODY_RATE_RAD_S: f64 = 1e3;
 
 /// Flies `setup`, handing every logged step to each recorder. Telemetry failures end the flight
 /// with an error (after the recorders were asked to finish); everything else is an [`Outcome`].
+///
+/// This is [`Flight::step`] in a loop between the recorders' `begin` and `finish`: there is one
+/// code path for the tick, whether a flight is flown whole or stepped by a benchmark.
 pub fn fly(
-    mut setup: FlightSetup,
+    setup: FlightSetup,
     recorders: &mut [&mut dyn Recorder],
 ) -> Result<FlightResult, TelemetryError> {
-    let schedule = setup
-        .rates
-        .schedule()
-        .map_err(|e| TelemetryError::Other(e.to_string()))?;
-    let mut state = Tick::new(&mut setup, schedule);
-    let reference_path = sample_reference_path(setup.trajectory.as_ref(), setup.duration_s);
+    let mut flight = Flight::new(setup).map_err(|e| TelemetryError::Other(e.to_string()))?;
+    let reference_path =
+        sample_reference_path(flight.setup.trajectory.as_ref(), flight.setup.duration_s);
+    let setup = &flight.setup;
     let info = FlightInfo {
         name: &setup.name,
         airframe: &setup.plant_airframe,
@@ -126,28 +127,26 @@ pub fn fly(
     for r in recorders.iter_mut() {
         r.begin(&info)?;
     }
-    let outcome = state.run(&mut setup, recorders);
-    let outcome = match outcome {
-        Ok(outcome) => outcome,
-        Err(e) => {
-            for r in recorders.iter_mut() {
-                let _ = r.finish(&Outcome::Diverged {
-                    t: state.t,
-                    reason: format!("telemetry failed: {e}"),
-                });
+    let outcome = loop {
+        match flight.step(recorders) {
+            Ok(Some(outcome)) => break outcome,
+            Ok(None) => {}
+            Err(e) => {
+                for r in recorders.iter_mut() {
+                    let _ = r.finish(&Outcome::Diverged {
+                        t: flight.time(),
+                        reason: format!("telemetry failed: {e}"),
+                    });
+                }
+                return Err(e);
             }
-            return Err(e);
         }
     };
     for r in recorders.iter_mut() {
-        r.event(state.t, &format!("outcome: {outcome}"))?;
+        r.event(flight.time(), &format!("outcome: {outcome}"))?;
         r.finish(&outcome)?;
     }
-    Ok(FlightResult {
-        outcome,
-        t_end: state.t,
-        stats: state.stats,
-    })
+    Ok(flight.into_result())
 }
 
 fn sample_reference_path(trajectory: &dyn Trajectory, duration_s: f64) -> Vec<Vector3<f64>> {
@@ -155,6 +154,89 @@ fn sample_reference_path(trajectory: &dyn Trajectory, duration_s: f64) -> Vec<Ve
     (0..=n)
         .map(|k| trajectory.at(duration_s * k as f64 / n as f64).p_w)
         .collect()
+}
+
+/// A flight advanced one physics tick at a time: what [`fly`] runs, opened up so benchmarks
+/// and tools can time or inspect single ticks without a second copy of the loop.
+///
+/// Recorders passed to [`Flight::step`] are only fed records; calling their `begin` and
+/// `finish` is the caller's business ([`fly`] does it).
+pub struct Flight {
+    setup: FlightSetup,
+    tick: Tick,
+    /// Index of the next tick (the state at `k·dt` is the one it reads).
+    k: u64,
+    outcome: Option<Outcome>,
+}
+
+impl Flight {
+    /// Builds the plant, motors, sensors and mixer of `setup` and resets its controller; the
+    /// flight stands at t = 0, nothing stepped yet.
+    pub fn new(mut setup: FlightSetup) -> Result<Flight, RateError> {
+        let schedule = setup.rates.schedule()?;
+        let tick = Tick::new(&mut setup, schedule);
+        Ok(Flight {
+            setup,
+            tick,
+            k: 0,
+            outcome: None,
+        })
+    }
+
+    /// One tick of DESIGN.md: read the truth, check it, inject due faults, sense, control, wind,
+    /// log when due, then motors, wrench and the rapier step. Returns the outcome once the flight
+    /// has ended (by completing its duration or otherwise); after that, further calls do nothing
+    /// and return the same outcome.
+    pub fn step(
+        &mut self,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<Option<Outcome>, TelemetryError> {
+        if self.outcome.is_none() {
+            self.outcome = self.tick.step(self.k, &mut self.setup, recorders)?;
+            self.k += 1;
+        }
+        Ok(self.outcome.clone())
+    }
+
+    /// Simulated time of the state the last tick read, s.
+    pub fn time(&self) -> f64 {
+        self.tick.t
+    }
+
+    /// The body's current state (after the last rapier step).
+    pub fn truth(&self) -> TruthState {
+        self.tick.plant.truth()
+    }
+
+    /// How the flight ended, or `None` while it is still flying.
+    pub fn outcome(&self) -> Option<&Outcome> {
+        self.outcome.as_ref()
+    }
+
+    /// Counters so far.
+    pub fn stats(&self) -> &FlightStats {
+        &self.tick.stats
+    }
+
+    /// What the flight was built from.
+    pub fn setup(&self) -> &FlightSetup {
+        &self.setup
+    }
+
+    /// The result. A flight stopped before it ended (a benchmark's chunk of ticks) is not
+    /// `Completed`: it reports `Diverged` with "stopped before its end", so a partial flight can
+    /// never pass for a finished one.
+    pub fn into_result(self) -> FlightResult {
+        let t_end = self.tick.t;
+        FlightResult {
+            outcome: self.outcome.unwrap_or_else(|| Outcome::Diverged {
+                t: t_end,
+                reason: "the flight was stopped before its end".into(),
+            }),
+            t_end,
+            stats: self.tick.stats,
+        }
+    }
 }
 
 /// The flight's running state between ticks.
@@ -222,43 +304,42 @@ impl Tick {
         }
     }
 
-    fn run(
+    /// Tick `k`; `Some` when the flight ends at it.
+    fn step(
         &mut self,
+        k: u64,
         setup: &mut FlightSetup,
         recorders: &mut [&mut dyn Recorder],
-    ) -> Result<Outcome, TelemetryError> {
-        for k in 0..=self.n_steps {
-            // Times are k·dt, not a running sum, so logs line up exactly with the schedule.
-            self.t = k as f64 * self.dt;
-            let truth = self.plant.truth();
-            if let Some(outcome) = self.check(&truth, setup) {
-                self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
-                return Ok(outcome);
-            }
-            self.apply_faults(recorders)?;
-            self.sensors.push_truth(&truth, self.motors.speeds());
-            if self.schedule.sensor_due(k) || self.sensed.is_none() {
-                self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
-            }
-            if self.schedule.control_due(k) {
-                self.control(setup);
-            }
-            let wind_w = setup.wind.velocity(self.t, &truth.p_w);
-            if k == self.n_steps {
-                self.log(k, &truth, wind_w, setup, recorders, true)?;
-                break;
-            }
-            self.log(k, &truth, wind_w, setup, recorders, false)?;
-            if let Err(e) = self.physics_step(&truth, &wind_w, setup) {
-                let outcome = Outcome::Diverged {
-                    t: self.t,
-                    reason: e.to_string(),
-                };
-                return Ok(outcome);
-            }
-            self.stats.steps += 1;
+    ) -> Result<Option<Outcome>, TelemetryError> {
+        // Times are k·dt, not a running sum, so logs line up exactly with the schedule.
+        self.t = k as f64 * self.dt;
+        let truth = self.plant.truth();
+        if let Some(outcome) = self.check(&truth, setup) {
+            self.log(k, &truth, Vector3::zeros(), setup, recorders, true)?;
+            return Ok(Some(outcome));
         }
-        Ok(Outcome::Completed)
+        self.apply_faults(recorders)?;
+        self.sensors.push_truth(&truth, self.motors.speeds());
+        if self.schedule.sensor_due(k) || self.sensed.is_none() {
+            self.sensed = Some(self.sensors.sample(self.t, &mut self.rng));
+        }
+        if self.schedule.control_due(k) {
+            self.control(setup);
+        }
+        let wind_w = setup.wind.velocity(self.t, &truth.p_w);
+        if k >= self.n_steps {
+            self.log(k, &truth, wind_w, setup, recorders, true)?;
+            return Ok(Some(Outcome::Completed));
+        }
+        self.log(k, &truth, wind_w, setup, recorders, false)?;
+        if let Err(e) = self.physics_step(&truth, &wind_w, setup) {
+            return Ok(Some(Outcome::Diverged {
+                t: self.t,
+                reason: e.to_string(),
+            }));
+        }
+        self.stats.steps += 1;
+        Ok(None)
     }
 
     /// Divergence, crash and envelope checks on the state at `t`.

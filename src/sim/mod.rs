@@ -5,5 +5,5 @@ mod flight;
 mod schedule;
 
 pub use fault::{Fault, FaultKind};
-pub use flight::{body_wrench, fly, FlightResult, FlightSetup, FlightStats, GroundPolicy};
+pub use flight::{body_wrench, fly, Flight, FlightResult, FlightSetup, FlightStats, GroundPolicy};
 pub use schedule::{RateError, Rates, Schedule};
