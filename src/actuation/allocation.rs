@@ -3,7 +3,7 @@
 
 use crate::airframe::AirframeModel;
 use crate::types::{RotorVec, MAX_ROTORS};
-use nalgebra::{DMatrix, Vector4};
+use nalgebra::DMatrix;
 
 /// A rotor layout that cannot produce all four of U1..U4 independently.
 #[derive(Debug, thiserror::Error)]
@@ -106,11 +106,17 @@ impl Mixer {
     }
 
     /// Wanted rotor speeds for `u = [U1, U2, U3, U4]`; negative ω² are clipped to 0 and counted.
+    ///
+    /// Runs at the control rate, so the product is written out: `DMatrix * Vector4` would
+    /// allocate its result on every call. The sum runs over U1..U4 in order, as nalgebra's
+    /// product does, so the speeds are bitwise what they were.
     pub fn speeds(&self, u: &[f64; 4]) -> MixerOutput {
-        let u = Vector4::from(*u);
-        let w2 = &self.inverse * u;
         let mut out = MixerOutput::default();
-        for &v in w2.iter().take(MAX_ROTORS) {
+        for i in 0..self.inverse.nrows().min(MAX_ROTORS) {
+            let mut v = 0.0;
+            for (j, uj) in u.iter().enumerate() {
+                v += self.inverse[(i, j)] * uj;
+            }
             if v < 0.0 || !v.is_finite() {
                 out.clipped += 1;
                 out.speeds.push(0.0);

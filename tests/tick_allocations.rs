@@ -1,0 +1,126 @@
+//! The physics tick does not touch the heap: a campaign of thousands of flights is only as fast
+//! as its tick, and an allocation per tick is both a cost and a lock shared between threads.
+//! Counted with a global allocator wrapper around each part, so this is a count, not a timing.
+
+use nalgebra::Vector3;
+use quadlab::actuation::{Mixer, MotorBank};
+use quadlab::control::NominalModel;
+use quadlab::plant::{Plant, PlantParams};
+use quadlab::rng::flight_rng;
+use quadlab::scenario::load_scenario;
+use quadlab::sensors::SensorSuite;
+use quadlab::sim::body_wrench;
+use quadlab::types::RotorVec;
+use quadlab::wind::{build_wind, WindField};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Heap allocations made by `n` calls of `f`.
+fn allocations(n: u64, mut f: impl FnMut(u64)) -> u64 {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    for k in 0..n {
+        f(k);
+    }
+    ALLOCATIONS.load(Ordering::Relaxed) - before
+}
+
+/// Every part of the tick that is ours — sensors, reference, controller, mixer, motors, rotor
+/// aerodynamics, wind — on the everything-on bench scenario. (rapier's own step allocates a
+/// few small buffers per step; that is the engine's business.)
+#[test]
+fn the_parts_of_the_tick_do_not_allocate() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_full_loop.toml");
+    let sc = load_scenario(&path, &[]).expect("scenario loads");
+    let setup = sc.flight(sc.file.seed).expect("builds");
+    let dt = setup.rates.dt();
+    let airframe = &setup.plant_airframe;
+    let n = airframe.rotors.len();
+    let w_h = airframe.hover_rotor_speed(setup.gravity);
+    let t = |k: u64| k as f64 * dt;
+
+    let mut plant = Plant::new(
+        airframe,
+        &PlantParams {
+            dt,
+            gravity: setup.gravity,
+            ground: false,
+        },
+        &setup.initial,
+    );
+    plant.step().expect("one step");
+    let truth = plant.truth();
+    let speeds: RotorVec = (0..n).map(|_| w_h).collect();
+    let delay = (sc.file.sensors.delay_s * setup.rates.physics_hz).round() as usize;
+    let mut sensors = SensorSuite::new(sc.file.sensors, delay);
+    let mut rng = flight_rng(1);
+    let sensing = allocations(1000, |k| {
+        sensors.push_truth(&truth, &speeds);
+        black_box(sensors.sample(t(k), &mut rng));
+    });
+    let sensed = sensors.sample(1.0, &mut rng);
+
+    let trajectory = sc.file.reference.build().expect("reference");
+    let mut controller = sc
+        .file
+        .controller
+        .build(NominalModel::from_airframe(&sc.airframe, setup.gravity))
+        .expect("controller");
+    let control = allocations(1000, |k| {
+        let r = trajectory.at(t(k));
+        black_box(controller.update(t(k), &sensed, &r));
+    });
+
+    let mixer = Mixer::new(&setup.nominal_airframe).expect("mixer");
+    let u = [airframe.mass_kg * setup.gravity, 0.1, -0.1, 0.01];
+    let mixing = allocations(1000, |_| {
+        black_box(mixer.speeds(&u));
+    });
+
+    let mut motors = MotorBank::new(setup.motors, n, airframe.motor, airframe.motor, w_h);
+    let wanted: RotorVec = (0..n).map(|i| w_h + i as f64).collect();
+    let scale = vec![1.0; n];
+    let actuation = allocations(1000, |_| {
+        motors.step(dt, &wanted);
+        black_box(body_wrench(
+            airframe,
+            &truth,
+            &motors,
+            &scale,
+            &Vector3::x(),
+        ));
+    });
+
+    let mut wind = build_wind(&sc.file.wind, dt, 1).expect("wind");
+    let blowing = allocations(1000, |k| {
+        black_box(wind.velocity(t(k), &truth.p_w));
+    });
+
+    assert_eq!(
+        (sensing, control, mixing, actuation, blowing),
+        (0, 0, 0, 0, 0),
+        "allocations over 1000 calls: (sensors, reference + controller, mixer, motors + wrench, wind)"
+    );
+}
