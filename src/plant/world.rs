@@ -152,6 +152,13 @@ impl Plant {
         self.world.integration_parameters.dt
     }
 
+    /// The rapier world itself. Benchmarks time its bare `step()` against the full tick (so our
+    /// cost above the engine is visible); anything changed through it bypasses the plant's
+    /// checks on inputs and state.
+    pub fn world_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.world
+    }
+
     /// Reads the body's state.
     pub fn truth(&self) -> TruthState {
         let rb = &self.world.bodies[self.body];
