@@ -40,6 +40,17 @@ fn tick(c: &mut Criterion) {
     g.bench_function("rapier_bare_step", |b| {
         b.iter_custom(|iters| in_chunks(iters, || common::plant(&setup), |p| p.world_mut().step()))
     });
+    // The world as it was before no-ground flights dropped their colliders: the same body with
+    // its seven colliders (a ground world with the ground taken out again).
+    g.bench_function("rapier_bare_step_with_colliders", |b| {
+        b.iter_custom(|iters| {
+            in_chunks(
+                iters,
+                || plant_with_colliders(&setup),
+                |p| p.world_mut().step(),
+            )
+        })
+    });
     // The plant as the tick uses it: reset and apply a wrench, step, check the state.
     let hover_force = Vector3::new(0.0, 0.0, setup.plant_airframe.mass_kg * setup.gravity);
     g.bench_function("plant_wrench_step", |b| {
@@ -75,6 +86,28 @@ fn tick(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// The flight's plant, but with the airframe's colliders attached as if there were a ground.
+fn plant_with_colliders(setup: &quadlab::sim::FlightSetup) -> quadlab::plant::Plant {
+    let mut plant = quadlab::plant::Plant::new(
+        &setup.plant_airframe,
+        &quadlab::plant::PlantParams {
+            dt: setup.rates.dt(),
+            gravity: setup.gravity,
+            ground: true,
+        },
+        &setup.initial,
+    );
+    let world = plant.world_mut();
+    let ground = world
+        .bodies
+        .iter()
+        .find(|(_, b)| b.is_fixed())
+        .map(|(h, _)| h)
+        .expect("the ground body");
+    world.remove_body_with_colliders(ground, true);
+    plant
 }
 
 /// Each part of the tick alone, on the bench scenario's numbers.

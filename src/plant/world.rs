@@ -93,7 +93,16 @@ impl Plant {
             .can_sleep(false)
             .build();
         let body = world.bodies.insert(body);
-        for shape in &airframe.collision {
+        // Colliders only matter to contacts. With no ground there is nothing to touch, and
+        // they would cost the broad phase, the narrow phase and seven AABB updates a step —
+        // about 40 % of rapier's step for the paper airframe (BENCHMARKS.md). They carry no
+        // mass (density 0), so the body's dynamics are the same without them.
+        let colliders: &[_] = if params.ground {
+            &airframe.collision
+        } else {
+            &[]
+        };
+        for shape in colliders {
             let mut rot = UnitQuaternion::from_euler_angles(shape.rpy.x, shape.rpy.y, shape.rpy.z);
             let builder = match &shape.geometry {
                 CollisionGeometry::Box { size } => {
