@@ -1,7 +1,7 @@
 //! The running sensor suite: a delay line of truth snapshots and per-channel error states.
 
 use super::spec::{ChannelSpec, SensorSpec};
-use crate::plant::TruthState;
+use crate::plant::{euler_rates_from_body_rates, TruthState};
 use crate::rng::FlightRng;
 use crate::types::{RotorVec, SensedState};
 use nalgebra::Vector3;
@@ -124,7 +124,8 @@ impl SensorSuite {
         let interval = self.last_sample_t.map_or(0.0, |t0| t - t0);
         self.last_sample_t = Some(t);
         let euler = truth.euler();
-        let rates = truth.euler_rates();
+        // `truth.euler_rates()` would convert the quaternion to angles a second time.
+        let rates = euler_rates_from_body_rates(&euler, &truth.omega_b);
         let mut sensed = SensedState {
             t: truth.t,
             p_w: self.position.measure(&truth.p_w, interval, rng),
