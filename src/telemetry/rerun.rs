@@ -47,7 +47,7 @@ use super::{paths, FlightInfo, Recorder, RerunMode, StepRecord, TelemetryError};
 use crate::outcome::Outcome;
 use ::rerun::{
     Arrows3D, EntityPath, LineStrip3D, LineStrips3D, Points3D, RecordingStream,
-    RecordingStreamBuilder, Scalars, SeriesLines, TextLog, TimelineName, Transform3D,
+    RecordingStreamBuilder, Scalars, SeriesLines, TextLog, TimeColumn, TimelineName, Transform3D,
 };
 use nalgebra::{UnitQuaternion, Vector3};
 use series::Signal;
@@ -114,6 +114,10 @@ struct Flight {
     trail_head: EntityPath,
     events: EntityPath,
     signals: Vec<(Signal, EntityPath)>,
+    /// Per signal, the (time, value) pairs not yet sent (see [`SCALAR_BATCH`]).
+    pending: Vec<(Vec<f64>, Vec<f64>)>,
+    /// Records since the scalars were last sent.
+    pending_records: usize,
     trail: Vec<[f32; 3]>,
     trail_segment: usize,
     in_contact: Option<bool>,
@@ -255,6 +259,8 @@ impl Recorder for RerunRecorder {
             reference: paths::REFERENCE_POINT.into(),
             trail_head: paths::TRAIL_HEAD.into(),
             events: paths::EVENTS.into(),
+            pending: vec![(Vec::new(), Vec::new()); signals.len()],
+            pending_records: 0,
             signals,
             trail: Vec::with_capacity(seg + 1),
             trail_segment: 0,
@@ -289,6 +295,7 @@ impl Recorder for RerunRecorder {
         let Some(f) = self.flight()? else {
             return Ok(());
         };
+        f.send_scalars().map_err(sdk_err)?;
         f.rec.set_duration_secs(f.timeline, t);
         f.rec
             .log(f.events.clone(), &TextLog::new(text).with_level("INFO"))
@@ -303,7 +310,7 @@ impl Recorder for RerunRecorder {
                 "rerun recorder: finish() without begin(), or twice".into(),
             ));
         };
-        let Some(f) = flight else {
+        let Some(mut f) = flight else {
             return Ok(());
         };
         let t = match outcome {
@@ -317,6 +324,7 @@ impl Recorder for RerunRecorder {
         } else {
             "ERROR"
         };
+        f.send_scalars().map_err(sdk_err)?;
         f.rec.set_duration_secs(f.timeline, t);
         f.rec
             .log(
@@ -334,7 +342,30 @@ impl Recorder for RerunRecorder {
     }
 }
 
+/// Records whose scalars are sent together, as one column chunk per signal.
+///
+/// Logged one row at a time, the ~40 scalars of a record cost the SDK ~40 rows to batch
+/// (about 4 µs each), which made a saved recording six times slower than the flight itself;
+/// as columns they are a few chunks per second of flight. 100 records are one simulated
+/// second at the default 100 Hz log rate, a few milliseconds of wall time, so live viewers
+/// see no difference.
+const SCALAR_BATCH: usize = 100;
+
 impl Flight {
+    /// Sends every buffered scalar as one column chunk per signal, on the flight's timeline.
+    fn send_scalars(&mut self) -> ::rerun::RecordingStreamResult<()> {
+        for ((_, path), (times, values)) in self.signals.iter().zip(&mut self.pending) {
+            if times.is_empty() {
+                continue;
+            }
+            let index = TimeColumn::new_duration_secs(self.timeline, times.drain(..));
+            let columns = Scalars::new(values.drain(..)).columns_of_unit_batches()?;
+            self.rec.send_columns(path.clone(), [index], columns)?;
+        }
+        self.pending_records = 0;
+        Ok(())
+    }
+
     fn step(
         &mut self,
         r: &StepRecord,
@@ -387,11 +418,13 @@ impl Flight {
                 .with_strips([LineStrip3D::from_iter(self.trail.iter().copied())]),
         )?;
 
-        for (signal, path) in &self.signals {
+        for ((signal, _), (times, values)) in self.signals.iter().zip(&mut self.pending) {
             if let Some(v) = signal.value(r) {
-                rec.log(path.clone(), &Scalars::single(v))?;
+                times.push(r.t);
+                values.push(v);
             }
         }
+        self.pending_records += 1;
 
         if self.in_contact != Some(r.in_contact) {
             // Only changes are news; the first record says nothing unless it starts on ground.
@@ -404,6 +437,9 @@ impl Flight {
                 rec.log(self.events.clone(), &TextLog::new(text).with_level("WARN"))?;
             }
             self.in_contact = Some(r.in_contact);
+        }
+        if self.pending_records >= SCALAR_BATCH {
+            self.send_scalars()?;
         }
         Ok(())
     }
