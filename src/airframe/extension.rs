@@ -92,7 +92,7 @@ impl AirframeExtension {
         })?;
         toml::from_str(&text).map_err(|e| AirframeError::Sidecar {
             path: path.to_path_buf(),
-            message: crate::scenario::toml_error_message(&text, &e),
+            message: crate::scenario::describe_toml_error(&text, &e),
         })
     }
 

@@ -11,8 +11,3 @@ pub use error::ScenarioError;
 pub use load::{describe_toml_error, load_scenario, parse_scenario, Scenario, MAX_SCENARIO_BYTES};
 pub use mismatch::apply as apply_mismatch;
 pub use schema::*;
-
-/// A TOML error as a user-facing message (line, column, caret, nearest valid key).
-pub fn toml_error_message(text: &str, error: &toml::de::Error) -> String {
-    describe_toml_error(text, error)
-}
