@@ -56,12 +56,23 @@ fn articulated(c: &mut Criterion) {
     g.finish();
 
     let mut g = c.benchmark_group("articulated_tick");
-    for (name, sc) in [("rigid", &rigid), ("arm", &arm)] {
+    // `arm_unprojected`: the same without the world's momentum projection
+    // (`world/multibody_momentum.rs`), to price it.
+    for (name, sc, projected) in [
+        ("rigid", &rigid, true),
+        ("arm", &arm, true),
+        ("arm_unprojected", &arm, false),
+    ] {
         g.bench_function(name, |b| {
             b.iter_custom(|iters| {
                 in_chunks(
                     iters,
-                    || Flight::new(sc.flight(1).expect("builds")).expect("valid rates"),
+                    || {
+                        let mut f =
+                            Flight::new(sc.flight(1).expect("builds")).expect("valid rates");
+                        f.world_mut().set_momentum_projection(projected);
+                        f
+                    },
                     |f| {
                         black_box(f.step(&mut []).expect("no recorders"));
                     },

@@ -88,25 +88,13 @@ fn the_arm_loads_as_a_root_and_two_links_whose_masses_add_up() {
     assert!((s.mass_kg - a.mass_kg).abs() < 1e-12);
 }
 
-/// The issue's bounds. Not met at 1 kHz: 2.55e-2 relative linear and 4.19e-4 relative angular
-/// drift and a 1.40 cm centre-of-mass walk over 10 s. The error is rapier's, not our
-/// bookkeeping (`the_driven_arms_drift_enters_through_rapiers_joint_motor`): our masses are
-/// rapier's, our momentum (link Jacobians × generalized velocity) equals the finite difference
-/// of rapier's own link positions to 3.4e-5 kg·m/s, and the walk is of positions alone. It
-/// enters through rapier 0.36's multibody joint *motor*: the same PD law applied as equal and
-/// opposite torques (`JointDrive::Effort`) drifts far less (over 5 s: 8.56e-4 against 1.31e-2
-/// relative, a 0.146 mm against a 3.63 mm walk; at 10 s |ΔP| = 1.99e-5 against 1.75e-3 kg·m/s,
-/// 0.29 mm against 14.0 mm), a motor with zero gains (a hard velocity constraint on the
-/// same target velocities) as much as the PD one (1.79e-3); the drift grows linearly in time
-/// and with the substep (1, 4, 16 substeps: 7.19e-3, 1.75e-3, 4.40e-4 kg·m/s; dt 1e-3 → 5e-4:
-/// 1.75e-3 → 8.78e-4). Likely mechanism, from rapier's source: the motor's velocity change is
-/// solved with `Multibody::inv_augmented_mass` (no semi-implicit Coriolis or gyroscopic
-/// terms), whereas forces go through `acc_augmented_mass`, which has them; so the Coriolis term
-/// that keeps momentum when the configuration moves never sees the motor's velocity change in
-/// the substep that moves it. Kept at the stated bounds, not loosened: run with `--ignored` to
-/// see the numbers.
+/// The issue's bounds, met by the world's momentum projection (`world/multibody_momentum.rs`):
+/// rapier's reduced-coordinate integration alone drifts 2.55e-2 relative in linear and 4.19e-4
+/// in angular momentum and walks the centre of mass 1.40 cm over these 10 s at 1 kHz
+/// (`the_driven_arms_drift_enters_through_rapiers_joint_motor` measures it with the projection
+/// off). The projection adds one rigid motion of the whole vehicle, so the joints' own motion
+/// (the amplitudes printed) is rapier's.
 #[test]
-#[ignore = "rapier 0.36 multibody joint motors: momentum drift 2.55e-2 relative at 1 kHz (15x less with effort drives over 5 s; not our measurement)"]
 fn a_free_floating_arm_driven_by_its_motors_conserves_momentum_and_its_centre_of_mass() {
     let a = arm_airframe();
     let mut w = world(&a, 0.0);
@@ -151,11 +139,10 @@ fn a_free_floating_arm_driven_by_its_motors_conserves_momentum_and_its_centre_of
     assert!(dc <= 1e-6, "centre of mass moved {dc:.3e} m");
 }
 
-/// The issue's bound; rapier 0.36 measures 5.9e-5 relative, through the same joint-motor path
-/// as above: the same shoulder law as an effort drive gives 4.7e-6 (a still arm falls at g
-/// exactly, see `a_still_arm_falls_at_g`).
+/// The issue's bound. rapier's integration alone gives 5.9e-5 relative through its joint motor
+/// (4.7e-6 with the same law as an effort drive); the momentum projection brings it to
+/// round-off (a still arm falls at g exactly either way, see `a_still_arm_falls_at_g`).
 #[test]
-#[ignore = "rapier 0.36 multibody joint motors: the moving arm's CoM accelerates at g within 5.9e-5, not 1e-6 (4.7e-6 with an effort drive)"]
 fn with_gravity_the_centre_of_mass_of_a_moving_arm_falls_at_g() {
     let a = arm_airframe();
     let mut w = world(&a, G);
@@ -364,7 +351,8 @@ fn a_tilted_rotor_pushes_and_turns_as_its_link_geometry_predicts() {
 }
 
 /// Linear-momentum drift, relative to the momentum the bodies exchange, of the arm driven by
-/// equal and opposite joint torques (no gravity) for 2 s at step `dt`.
+/// equal and opposite joint torques (no gravity) for 2 s at step `dt`, as rapier integrates
+/// it (the world's momentum projection off).
 fn relative_drift(dt: f64) -> (f64, f64) {
     let a = arm_airframe();
     let mut w = World::new(
@@ -376,6 +364,7 @@ fn relative_drift(dt: f64) -> (f64, f64) {
         &[(&a, &InitialState::default())],
         &WorldLayout::default(),
     );
+    w.set_momentum_projection(false);
     let s0 = w.vehicle_system(0);
     let (mut dp, mut dl, mut p_scale, mut l_scale) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for k in 0..(2.0 / dt).round() as usize {
@@ -395,13 +384,15 @@ fn relative_drift(dt: f64) -> (f64, f64) {
     (dp / p_scale, dl / l_scale)
 }
 
-/// One free-floating 5 s of the arm driven back and forth (the targets of the ignored test
-/// above) by rapier's joint motors or by the same PD law as equal and opposite torques:
+/// One free-floating 5 s of the arm driven back and forth (the targets of the momentum test
+/// above), integrated by rapier alone (the projection off), by rapier's joint motors or by the
+/// same PD law as equal and opposite torques:
 /// relative linear momentum drift, centre-of-mass walk from rapier's positions alone, and the
 /// worst gap between our momentum and the finite difference of rapier's link positions.
 fn drive_free_arm(motor: bool) -> (f64, f64, f64) {
     let a = arm_airframe();
     let mut w = world(&a, 0.0);
+    w.set_momentum_projection(false);
     let s0 = w.vehicle_system(0);
     let (mut dp, mut p_scale, mut gap) = (0.0f64, 0.0f64, 0.0f64);
     let mut c_prev = s0.com_w;
@@ -444,7 +435,8 @@ fn drive_free_arm(motor: bool) -> (f64, f64, f64) {
     (dp / p_scale, dc, gap)
 }
 
-/// Where the drift of the ignored test comes from: rapier's joint motor, not our measurement.
+/// What the momentum projection corrects, and where it comes from: rapier's joint motor, not
+/// our measurement.
 #[test]
 fn the_driven_arms_drift_enters_through_rapiers_joint_motor() {
     let (p_motor, c_motor, gap_motor) = drive_free_arm(true);
@@ -463,9 +455,8 @@ fn the_driven_arms_drift_enters_through_rapiers_joint_motor() {
     assert!(p_motor > 10.0 * p_effort && c_motor > 10.0 * c_effort);
 }
 
-/// What rapier's multibody does achieve: the drift is the integrator's, shrinking with the
-/// step (a modelling error would not), so a user who needs tighter momentum bookkeeping
-/// raises the physics rate.
+/// rapier's multibody alone (the projection off): the drift is the integrator's, shrinking with
+/// the step (a modelling error would not). This is what the projection takes out.
 #[test]
 fn the_momentum_drift_of_a_driven_arm_is_first_order_in_dt() {
     let coarse = relative_drift(1e-3);
@@ -503,6 +494,176 @@ fn a_still_arm_falls_at_g() {
     );
     assert!(rel <= 1e-6);
     assert!(s.v_com_w.xy().norm() <= 1e-6 * G * t);
+}
+
+/// The projection's targets are rapier's own integration of a rigid motion (velocity + dt·a,
+/// position + dt·v₀ + dt²·a·(n + 1)/(2n) over n substeps): where rapier has no drift to take
+/// out — an arm at rest in free fall moves as one rigid body — it changes nothing.
+#[test]
+fn the_momentum_projection_leaves_a_rigidly_falling_arm_alone() {
+    let a = arm_airframe();
+    let mut w = world(&a, G);
+    let (mut dv, mut dw, mut dx) = (0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..2000 {
+        w.step().expect("steps");
+        let c = w
+            .momentum_correction(0)
+            .expect("a free vehicle is projected");
+        dv = dv.max(c.dv_w.norm());
+        dw = dw.max(c.domega_w.norm());
+        dx = dx.max(c.dx_w.norm());
+    }
+    println!("2 s of free fall at rest: corrections ≤ {dv:.2e} m/s, {dw:.2e} rad/s, {dx:.2e} m");
+    // 2 s of fall reach 19.6 m/s and 19.6 m: these are the rounding of those numbers.
+    assert!(
+        dv < 1e-11 && dw < 1e-11 && dx < 1e-11,
+        "{dv:e} {dw:e} {dx:e}"
+    );
+}
+
+/// Started away from the origin, moving and turning (no gravity, nothing driven): the arm's
+/// centre of mass coasts in a straight line at its initial velocity from its initial place,
+/// and its momenta keep their initial values, from the first step on (rapier computes its
+/// bodies' world centres of mass only at the first step, so nothing may read them before).
+#[test]
+fn a_launched_arm_coasts_from_where_it_starts() {
+    let a = arm_airframe();
+    let start = InitialState {
+        position: [1.0, -2.0, 3.0],
+        velocity: [0.5, -0.2, 0.1],
+        attitude: [0.1, -0.2, 0.3],
+        body_rates: [0.3, 0.1, -0.2],
+    };
+    let mut w = World::new(
+        &WorldParams {
+            dt: DT,
+            gravity: 0.0,
+            ground: false,
+        },
+        &[(&a, &start)],
+        &WorldLayout::default(),
+    );
+    let v0 = Vector3::from(start.velocity);
+    let p0 = v0 * a.mass_kg;
+    let c0 = Vector3::from(start.position);
+    let s0 = w.vehicle_system(0);
+    assert!((s0.com_w - c0).norm() < 1e-12, "{:?}", s0.com_w);
+    let (mut worst_c, mut worst_p) = (0.0f64, 0.0f64);
+    let mut l_first = None;
+    let mut worst_l = 0.0f64;
+    for k in 1..=2000 {
+        w.step().expect("steps");
+        let s = w.vehicle_system(0);
+        worst_c = worst_c.max((s.com_w - (c0 + v0 * (k as f64 * DT))).norm());
+        worst_p = worst_p.max((s.momentum_w - p0).norm());
+        let l1 = *l_first.get_or_insert(s.angular_momentum_w);
+        worst_l = worst_l.max((s.angular_momentum_w - l1).norm());
+    }
+    println!(
+        "2 s coasting: CoM off the line by ≤ {worst_c:.2e} m, |ΔP| ≤ {worst_p:.2e} kg·m/s, \
+         |ΔL| ≤ {worst_l:.2e} kg·m²/s (L = {:.3e})",
+        l_first.unwrap().norm()
+    );
+    assert!(worst_c < 1e-9 && worst_p < 1e-12 && worst_l < 1e-12);
+}
+
+/// The arm driven back and forth as in the momentum test, in free space.
+fn drive_arm(w: &mut World, t: f64) {
+    let (w1, w2) = (TAU * 0.5, TAU * 0.7);
+    let shoulder = position(-0.8 * (w1 * t).sin(), -0.8 * w1 * (w1 * t).cos(), 1.5);
+    let elbow = position(1.2 * (w2 * t).sin(), 1.2 * w2 * (w2 * t).cos(), 0.8);
+    w.set_joint_drive(0, 0, shoulder);
+    w.set_joint_drive(0, 1, elbow);
+}
+
+/// External loads change the momenta as Newton says while the arm moves: a constant force on
+/// the root (at its centre of mass) gives P = F·t and moves the centre of mass as rapier moves
+/// a rigid body under it; a constant torque gives L = τ·t about the centre of mass and leaves P
+/// at zero. The projection's targets are built from the loads rapier was handed, so a sign or
+/// factor wrong in that bookkeeping shows here.
+#[test]
+fn external_loads_change_a_driven_arms_momenta_as_newton_says() {
+    let a = arm_airframe();
+    let (steps, n) = (3000usize, 4.0);
+    let force = Vector3::new(0.3, -0.2, 0.5);
+    let mut w = world(&a, 0.0);
+    let c0 = w.vehicle_system(0).com_w;
+    // rapier keeps user forces between steps: added once, they act on every step.
+    let f = rapier3d_f64::prelude::Vector::new(force.x, force.y, force.z);
+    w.vehicle_body_mut(0).add_force(f, true);
+    let (mut worst_p, mut worst_c) = (0.0f64, 0.0f64);
+    for k in 0..steps {
+        drive_arm(&mut w, k as f64 * DT);
+        w.step().expect("steps");
+        let s = w.vehicle_system(0);
+        let kk = (k + 1) as f64;
+        worst_p = worst_p.max((s.momentum_w - force * (kk * DT)).norm());
+        // Σ_{j<K} dt·(j·dt·F + dt·F·(n + 1)/(2n)) / m over n substeps a step.
+        let c_want = c0
+            + force * (DT * DT * (kk * (kk - 1.0) / 2.0 + kk * (n + 1.0) / (2.0 * n))) / s.mass_kg;
+        worst_c = worst_c.max((s.com_w - c_want).norm());
+    }
+    let torque = Vector3::new(-0.02, 0.01, 0.015);
+    let mut w = world(&a, 0.0);
+    let tq = rapier3d_f64::prelude::Vector::new(torque.x, torque.y, torque.z);
+    w.vehicle_body_mut(0).add_torque(tq, true);
+    let c0 = w.vehicle_system(0).com_w;
+    let (mut worst_l, mut worst_p0, mut worst_c0) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..steps {
+        drive_arm(&mut w, k as f64 * DT);
+        w.step().expect("steps");
+        let s = w.vehicle_system(0);
+        worst_l = worst_l.max((s.angular_momentum_w - torque * ((k + 1) as f64 * DT)).norm());
+        worst_p0 = worst_p0.max(s.momentum_w.norm());
+        worst_c0 = worst_c0.max((s.com_w - c0).norm());
+    }
+    let (p_end, l_end) = (force.norm() * 3.0, torque.norm() * 3.0);
+    println!(
+        "3 s driven under a force: |P − F·t| ≤ {worst_p:.2e} kg·m/s (of {p_end:.2}), CoM off \
+         {worst_c:.2e} m; under a torque: |L − τ·t| ≤ {worst_l:.2e} kg·m²/s (of {l_end:.3}), \
+         |P| ≤ {worst_p0:.2e}, CoM moved {worst_c0:.2e} m"
+    );
+    assert!(
+        worst_p <= 1e-6 * p_end && worst_c <= 1e-6,
+        "{worst_p:e} {worst_c:e}"
+    );
+    assert!(worst_l <= 1e-6 * l_end, "{worst_l:e}");
+    assert!(
+        worst_p0 <= 1e-12 && worst_c0 <= 1e-9,
+        "{worst_p0:e} {worst_c0:e}"
+    );
+}
+
+/// Contacts and impulse joints hand the step back to rapier: what they push with is not among
+/// the loads the projection knows. The arm dropped onto the ground is projected while it falls
+/// and not while it touches.
+#[test]
+fn a_contact_hands_the_step_back_to_rapier() {
+    let a = arm_airframe();
+    let start = InitialState {
+        position: [0.0, 0.0, 0.4],
+        ..InitialState::default()
+    };
+    let mut w = World::new(
+        &WorldParams {
+            dt: DT,
+            gravity: G,
+            ground: true,
+        },
+        &[(&a, &start)],
+        &WorldLayout::default(),
+    );
+    let (mut free, mut touching) = (0usize, 0usize);
+    for _ in 0..1500 {
+        w.step().expect("steps");
+        match (w.vehicle_in_contact(0), w.momentum_correction(0)) {
+            (false, Some(_)) => free += 1,
+            (true, None) => touching += 1,
+            (contact, c) => panic!("in contact {contact}, correction {c:?}"),
+        }
+    }
+    println!("dropped from 0.4 m: {free} steps projected in the air, {touching} left to rapier on the ground");
+    assert!(free > 100 && touching > 100, "{free} {touching}");
 }
 
 /// What rerun draws each link with: `World::link_pose_b` is the link's URDF frame in the

@@ -239,6 +239,12 @@ impl Flight {
         &self.tick.world
     }
 
+    /// The world, to change how it integrates (benches turn the articulated vehicles' momentum
+    /// projection off to price it). Changing what is in it mid-flight is not supported.
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.tick.world
+    }
+
     /// How the flight ended, or `None` while it is still flying.
     pub fn outcome(&self) -> Option<&Outcome> {
         self.outcome.as_ref()

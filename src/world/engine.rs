@@ -9,6 +9,7 @@ use super::contact::{ContactCollector, ContactEvent, Entity};
 use super::joints::{self, AttachmentJoints};
 use super::layout::{Anchor, WorldLayout};
 use super::multibody::{self, Articulated, JointDrive, JointState, RotorLoad, SystemState};
+use super::multibody_momentum::{MomentumCorrection, StepStart};
 use super::shape;
 use super::spec::{ContactPolicy, MotionSpec, ShapeSpec};
 use crate::airframe::{AirframeModel, CollisionGeometry};
@@ -34,6 +35,8 @@ struct VehicleBody {
     handle: RigidBodyHandle,
     colliders: Vec<ColliderHandle>,
     articulated: Option<Articulated>,
+    /// What the last step's momentum projection added (articulated vehicles only).
+    correction: Option<MomentumCorrection>,
 }
 
 /// A passive body.
@@ -69,6 +72,9 @@ pub struct World {
     touchable: bool,
     steps: u64,
     t: f64,
+    /// Project the reduced-coordinate integrator's momentum drift out of articulated vehicles
+    /// (`multibody_momentum`); on unless turned off to look at rapier's own integration.
+    project_momentum: bool,
 }
 
 /// The state of a passive body (or a chain segment).
@@ -175,6 +181,7 @@ impl World {
             touchable,
             steps: 0,
             t: 0.0,
+            project_momentum: true,
         };
         if layout.attachments.iter().any(|a| a.from == Anchor::World) {
             world.world_anchor = Some(world.physics.bodies.insert(RigidBodyBuilder::fixed()));
@@ -416,6 +423,19 @@ impl World {
         Ok(())
     }
 
+    /// Turns the articulated vehicles' momentum projection (`multibody_momentum`) off or on;
+    /// off leaves rapier's reduced-coordinate integration as it is (to measure its drift).
+    pub fn set_momentum_projection(&mut self, on: bool) {
+        self.project_momentum = on;
+    }
+
+    /// What the last step's momentum projection added to articulated vehicle `v`: `None` when
+    /// it did not run (a rigid airframe, the projection off, a fixed root, or something outside
+    /// the vehicle acting on it: a contact, an impulse joint).
+    pub fn momentum_correction(&self, v: usize) -> Option<MomentumCorrection> {
+        self.vehicles[v].correction
+    }
+
     /// Whether vehicle `v` is articulated (moving links below its body).
     pub fn is_articulated(&self, v: usize) -> bool {
         self.vehicles[v].articulated.is_some()
@@ -531,6 +551,15 @@ impl World {
                 a.apply_efforts(&mut self.physics, 1.0);
             }
         }
+        let articulated = self.vehicles.iter().any(|v| v.articulated.is_some());
+        let starts: Vec<Option<StepStart>> = if self.project_momentum && articulated {
+            self.vehicles
+                .iter()
+                .map(|v| v.articulated.as_ref()?.step_start(&self.physics))
+                .collect()
+        } else {
+            Vec::new()
+        };
         self.contacts.clear();
         if self.reports_contacts {
             self.physics.step_with_events(&(), &self.collector);
@@ -542,6 +571,16 @@ impl World {
             if let Some(a) = &v.articulated {
                 a.apply_efforts(&mut self.physics, -1.0);
             }
+        }
+        let (dt, substeps) = (self.dt(), self.substeps());
+        for (i, v) in self.vehicles.iter_mut().enumerate() {
+            let start = starts.get(i).and_then(Option::as_ref);
+            v.correction = match (&v.articulated, start) {
+                (Some(a), Some(start)) if !a.touched(&self.physics, &v.colliders) => {
+                    Some(a.restore_momentum(&mut self.physics, start, dt, substeps))
+                }
+                _ => None,
+            };
         }
         self.t += self.dt();
         self.steps += 1;
@@ -846,12 +885,19 @@ fn add_vehicle(
     let x_w_b = ::nalgebra::Isometry3::from_parts(Vector3::from(initial.position).into(), q_wb);
     // (For a rigid airframe the root's rapier frame is the body frame itself.)
     let x_w_root = x_w_b * multibody::rapier_frame(a, 0);
+    // The initial velocity is the body origin's; an articulated root's frame sits at its own
+    // centre of mass, which the turning body carries along.
+    let v_root = if a.is_empty() {
+        Vector3::from(initial.velocity)
+    } else {
+        multibody::rigid_velocity(&x_w_b, initial, &x_w_root.translation.vector)
+    };
     let body = RigidBodyBuilder::dynamic()
         .pose(Pose::from_parts(
             to_rapier(&x_w_root.translation.vector),
             quat_to_rapier(&q_wb),
         ))
-        .linvel(to_rapier(&initial.velocity.into()))
+        .linvel(to_rapier(&v_root))
         .angvel(to_rapier(&omega_w))
         .additional_mass_properties(mass)
         .gyroscopic_forces_enabled(true)
@@ -914,10 +960,20 @@ fn add_vehicle(
             )
         })
         .collect();
+    if let Some(m) = &articulated {
+        // rapier computes a body's world centre of mass at its first step; before it, a force
+        // added at a point (the first tick's rotor loads) would take its lever arm from the
+        // origin. Rigid airframes take their forces at the centre of mass and are left as
+        // they were.
+        for h in &m.bodies {
+            physics.bodies[*h].recompute_mass_properties_from_colliders(&physics.colliders);
+        }
+    }
     VehicleBody {
         handle,
         colliders,
         articulated,
+        correction: None,
     }
 }
 

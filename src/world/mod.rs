@@ -11,6 +11,7 @@ mod engine;
 mod joints;
 mod layout;
 mod multibody;
+mod multibody_momentum;
 mod shape;
 mod spec;
 mod stats;
@@ -19,6 +20,7 @@ pub use contact::{ContactEvent, Entity};
 pub use engine::{shape_extent, AttachmentState, BodyState, World, WorldParams};
 pub use layout::{Anchor, AttachmentLayout, Link, Release, WorldLayout};
 pub use multibody::{JointDrive, JointState, RotorLoad, SystemState};
+pub use multibody_momentum::MomentumCorrection;
 pub(crate) use shape::mass_properties;
 pub use spec::*;
 pub use stats::{

@@ -91,11 +91,11 @@ pub(crate) struct Articulated {
     /// Every body: the root, then the moving links in the airframe's order.
     pub bodies: Vec<RigidBodyHandle>,
     /// The joint of each moving link (rapier names it by its child body).
-    joints: Vec<MultibodyJointHandle>,
+    pub(super) joints: Vec<MultibodyJointHandle>,
     kinds: Vec<JointKind>,
     drives: Vec<JointDrive>,
     /// Each body's centre of mass, mass and inertia about it, in its own frame.
-    mass: Vec<(Vector3<f64>, f64, Matrix3<f64>)>,
+    pub(super) mass: Vec<(Vector3<f64>, f64, Matrix3<f64>)>,
     /// Per rotor, in the airframe's order.
     pub rotors: Vec<RotorMount>,
     /// The vehicle's body frame in the root's rapier frame (which sits at the root's own
@@ -112,6 +112,17 @@ pub(crate) fn rapier_frame(a: &Articulation, i: usize) -> Isometry3<f64> {
         0 => Isometry3::translation(a.root_com_b.x, a.root_com_b.y, a.root_com_b.z),
         k => a.links[k - 1].x_b_link,
     }
+}
+
+/// The velocity, world, of the point `p_w` fixed on a vehicle that starts as one rigid body at
+/// `x_w_b` with `initial`'s velocity (of the body origin) and body rates.
+pub(crate) fn rigid_velocity(
+    x_w_b: &Isometry3<f64>,
+    initial: &InitialState,
+    p_w: &Vector3<f64>,
+) -> Vector3<f64> {
+    let omega_w = x_w_b.rotation * Vector3::from(initial.body_rates);
+    Vector3::from(initial.velocity) + omega_w.cross(&(p_w - x_w_b.translation.vector))
 }
 
 /// The free axis of a joint in rapier's joint frame (its x axis, turned onto the URDF axis).
@@ -160,9 +171,14 @@ pub(crate) fn attach(
     let mut bodies = vec![root];
     let mut joints = Vec::with_capacity(a.links.len());
     let mut mass = vec![(Vector3::zeros(), a.root_mass_kg, a.root_inertia_b)];
+    let omega_w = x_w_b.rotation * Vector3::from(initial.body_rates);
     for link in &a.links {
+        let x_w_link = x_w_b * link.x_b_link;
+        let com_w = (x_w_link * Point3::from(link.com_link)).coords;
         let rb = RigidBodyBuilder::dynamic()
-            .pose(pose(&(x_w_b * link.x_b_link)))
+            .pose(pose(&x_w_link))
+            .linvel(to_rapier(&rigid_velocity(x_w_b, initial, &com_w)))
+            .angvel(to_rapier(&omega_w))
             .additional_mass_properties(MassProperties::with_inertia_matrix(
                 to_rapier(&link.com_link),
                 link.mass_kg,
@@ -209,8 +225,8 @@ pub(crate) fn attach(
         mb.frictions_mut().fill(0.0);
         // The free root's generalized velocity is the multibody's state (the links' rapier
         // velocities are written from it): start it with the vehicle's.
-        let omega_w = x_w_b.rotation * Vector3::from(initial.body_rates);
-        let v0 = Vector3::from(initial.velocity);
+        let root_com_w = x_w_b * Point3::from(a.root_com_b);
+        let v0 = rigid_velocity(x_w_b, initial, &root_com_w.coords);
         let mut gv = mb.generalized_velocity_mut();
         for k in 0..3 {
             gv[k] = v0[k];
@@ -377,6 +393,12 @@ impl Articulated {
         }
     }
 
+    /// Body `i`'s centre of mass, world, from its pose and its own mass properties (rapier's
+    /// `center_of_mass()` is computed at the first step: before it, it reads the origin).
+    pub(crate) fn com_w(&self, physics: &PhysicsWorld, i: usize) -> Vector3<f64> {
+        (self.rapier_pose(physics, i) * Point3::from(self.mass[i].0)).coords
+    }
+
     /// Body `i`'s rapier frame ([`rapier_frame`]), world.
     fn rapier_pose(&self, physics: &PhysicsWorld, i: usize) -> Isometry3<f64> {
         let rb = &physics.bodies[self.bodies[i]];
@@ -434,22 +456,26 @@ impl Articulated {
         let velocities: Vec<_> = (0..self.bodies.len())
             .map(|i| self.body_velocity(physics, i))
             .collect();
-        for ((h, (_, m, _)), (v, _)) in self.bodies.iter().zip(&self.mass).zip(&velocities) {
-            let rb = &physics.bodies[*h];
+        for (i, ((_, m, _), (v, _))) in self.mass.iter().zip(&velocities).enumerate() {
             m_total += m;
-            mc += to_na(rb.center_of_mass()) * *m;
+            mc += self.com_w(physics, i) * *m;
             p += v * *m;
         }
         let com_w = mc / m_total;
         let v_com_w = p / m_total;
         let mut l = Vector3::zeros();
         let (mut p_scale, mut l_scale) = (0.0, 0.0);
-        for ((h, (_, m, i_body)), (v, omega)) in self.bodies.iter().zip(&self.mass).zip(&velocities)
+        for (i, ((h, (_, m, i_body)), (v, omega))) in self
+            .bodies
+            .iter()
+            .zip(&self.mass)
+            .zip(&velocities)
+            .enumerate()
         {
             let rb = &physics.bodies[*h];
             let r = quat_to_na(rb.rotation()).to_rotation_matrix();
             let i_w = r.matrix() * i_body * r.matrix().transpose();
-            let rel = to_na(rb.center_of_mass()) - com_w;
+            let rel = self.com_w(physics, i) - com_w;
             let (spin, orbit) = (i_w * omega, rel.cross(&(v * *m)));
             l += spin + orbit;
             p_scale += m * v.norm();
