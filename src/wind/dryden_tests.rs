@@ -213,7 +213,18 @@ fn reset_replays_and_repeated_time_does_not_advance() {
         .map(|k| wind.velocity(f64::from(k) * 1e-3, &p_w))
         .collect();
     let again = wind.velocity(99e-3, &p_w);
-    assert_eq!(again, first[99], "same t, same value, no noise drawn");
+    assert_eq!(again, first[99], "same t, same value");
+    // No noise drawn either: the sequence goes on as if the repeat had not been asked for.
+    let next = wind.velocity(100e-3, &p_w);
+    let mut straight = Dryden::new(test_params(), 5);
+    let want = (0..=100)
+        .map(|k| straight.velocity(f64::from(k) * 1e-3, &p_w))
+        .last();
+    assert_eq!(
+        Some(next),
+        want,
+        "a repeated instant left the random stream alone"
+    );
     wind.reset();
     let replay: Vec<_> = (0..100)
         .map(|k| wind.velocity(f64::from(k) * 1e-3, &p_w))
