@@ -207,6 +207,23 @@ mod tests {
         }
     }
 
+    /// A step of zero length is the identity (Φ(0) = I, Q(0) = 0), whatever noise is drawn:
+    /// the Cholesky factor of a zero covariance is zero, not 0/0.
+    #[test]
+    fn a_zero_step_leaves_the_filters_where_they_are() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut first = FirstOrder::stationary(&mut rng);
+        let mut second = SecondOrder::stationary(&mut rng);
+        let (f0, s0) = (first, second);
+        for _ in 0..10 {
+            first.step(0.0, &mut rng);
+            second.step(0.0, &mut rng);
+        }
+        assert_eq!(first, f0);
+        assert_eq!(second, s0);
+    }
+
     #[test]
     fn output_autocorrelation_matches_dryden_lateral_form() {
         // R(τ) = C Φ(τ) Cᵀ with P = I; analytic (1 − τ/2) e^{−τ}.
