@@ -92,4 +92,8 @@ fn mixer_round_trips_and_clips_negative_requests() {
     assert_eq!(out.clipped, 2);
     assert_eq!(out.speeds[1], 0.0);
     assert_eq!(out.speeds[3], 0.0);
+    // Asking for nothing (rotors off, a landed vehicle) is not a clip: ω² = 0 is reachable.
+    let out = mixer.speeds(&[0.0; 4]);
+    assert_eq!(out.clipped, 0);
+    assert!(out.speeds.iter().all(|w| *w == 0.0));
 }
