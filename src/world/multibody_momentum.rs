@@ -54,16 +54,14 @@ impl Articulated {
         if !physics.bodies[self.bodies[0]].is_dynamic() {
             return None;
         }
-        let body = |h: &RigidBodyHandle| &physics.bodies[*h];
         Some(StepStart {
             system: self.system(physics),
-            coms_w: (0..self.bodies.len())
-                .map(|i| self.com_w(physics, i))
-                .collect(),
+            coms_w: self.body_coms_w(physics),
             loads_w: self
                 .bodies
                 .iter()
-                .map(|h| (to_na(body(h).user_force()), to_na(body(h).user_torque())))
+                .map(|h| &physics.bodies[*h])
+                .map(|rb| (to_na(rb.user_force()), to_na(rb.user_torque())))
                 .collect(),
         })
     }
@@ -98,9 +96,7 @@ impl Articulated {
     ) -> MomentumCorrection {
         let end = self.system(physics);
         let m = end.mass_kg;
-        let coms_w: Vec<Vector3<f64>> = (0..self.bodies.len())
-            .map(|i| self.com_w(physics, i))
-            .collect();
+        let coms_w = self.body_coms_w(physics);
         let c_mid = 0.5 * (start.system.com_w + end.com_w);
         let (mut force, mut torque) = (to_na(physics.gravity) * m, Vector3::zeros());
         for ((f, t), (c0, c1)) in start.loads_w.iter().zip(start.coms_w.iter().zip(&coms_w)) {
@@ -144,6 +140,13 @@ impl Articulated {
             domega_w,
             dx_w,
         }
+    }
+
+    /// Every body's centre of mass, world, m.
+    fn body_coms_w(&self, physics: &PhysicsWorld) -> Vec<Vector3<f64>> {
+        (0..self.bodies.len())
+            .map(|i| self.com_w(physics, i))
+            .collect()
     }
 
     /// The whole vehicle's inertia about `com_w`, world, kg·m².
