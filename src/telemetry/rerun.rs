@@ -25,7 +25,8 @@
 //!   the current reference point; the trail; one scalar per signal (positions vs reference
 //!   and sensed, angles vs wanted and sensed, U1…U4, rotor speeds actual/wanted, voltages,
 //!   the six sliding surfaces, wind). All of these are buffered and sent as one column chunk
-//!   per entity every [`SCALAR_BATCH`] records (one simulated second at 100 Hz), which is what
+//!   per entity every [`LIVE_BATCH`] records (one simulated second at 100 Hz) while a viewer
+//!   watches, every [`FILE_BATCH`] when only files receive them, which is what
 //!   keeps a saved recording cheap; only a finished trail segment is logged when it ends.
 //! * every world record of an articulated vehicle 0: each moving link's `Transform3D`
 //!   relative to the body (its pose in the body frame, so the hierarchy below the body
@@ -248,12 +249,13 @@ impl Recorder for RerunRecorder {
 
         scene::log_static(&rec, info, &self.params).map_err(sdk_err)?;
         let n = info.airframe.rotors.len();
-        let plots = VehiclePlots::begin(&rec, n, paths::PLOTS).map_err(sdk_err)?;
+        let batch = batch_records(&self.live);
+        let plots = VehiclePlots::begin(&rec, n, paths::PLOTS, batch).map_err(sdk_err)?;
         let seg = self.params.trail_segment_len.max(2);
         self.params.trail_segment_len = seg;
         let flight = Flight {
             timeline,
-            scene: VehicleScene::new(info, paths::WORLD, seg),
+            scene: VehicleScene::new(info, paths::WORLD, seg, batch),
             plots,
             others: Vec::new(),
             events: paths::EVENTS.into(),
@@ -297,6 +299,7 @@ impl Recorder for RerunRecorder {
             return self.begin(info);
         }
         let params = self.params.clone();
+        let batch = batch_records(&self.live);
         let Some(f) = self.flight()? else {
             return Ok(());
         };
@@ -306,13 +309,14 @@ impl Recorder for RerunRecorder {
             &f.rec,
             info.airframe.rotors.len(),
             &paths::vehicle_plots(name),
+            batch,
         )
         .map_err(sdk_err)?;
         if f.others.len() < vehicle {
             f.others.resize_with(vehicle, || None);
         }
         f.others[vehicle - 1] = Some((
-            VehicleScene::new(info, &root, params.trail_segment_len),
+            VehicleScene::new(info, &root, params.trail_segment_len, batch),
             plots,
         ));
         Ok(())
@@ -428,22 +432,47 @@ impl Recorder for RerunRecorder {
     }
 }
 
-/// Records whose scalars are sent together, as one column chunk per signal.
+/// Records buffered before they are sent, while a viewer is watching: one column chunk per
+/// entity each time.
 ///
 /// Logged one row at a time, the ~40 scalars of a record cost the SDK ~40 rows to batch
 /// (about 4 µs each), which made a saved recording six times slower than the flight itself;
 /// as columns they are a few chunks per second of flight. 100 records are one simulated
 /// second at the default 100 Hz log rate, a few milliseconds of wall time, so live viewers
 /// see no difference.
-const SCALAR_BATCH: usize = 100;
+const LIVE_BATCH: usize = 100;
+
+/// Records buffered before they are sent when the recording only goes to files.
+///
+/// Nobody is waiting for the data, and what a chunk costs the SDK's file encoder is mostly
+/// per chunk (its schema and metadata), not per row: ten times fewer chunks took a saved
+/// 10 s flight from 138 ms to 119 ms and its `.rrd` from 2.17 MB to 1.67 MB (BENCHMARKS.md).
+/// 1000 records are 10 simulated seconds at 100 Hz, 1 s at 1 kHz: long flights still send
+/// while they fly, so the encoder thread works beside the flight, not after it.
+const FILE_BATCH: usize = 1000;
+
+/// How many records to buffer for these destinations: [`LIVE_BATCH`] if a viewer receives
+/// them, else [`FILE_BATCH`].
+fn batch_records(live: &[RerunMode]) -> usize {
+    let viewer = live
+        .iter()
+        .any(|m| matches!(m, RerunMode::Spawn | RerunMode::Connect(_)));
+    if viewer {
+        LIVE_BATCH
+    } else {
+        FILE_BATCH
+    }
+}
 
 /// One vehicle's plotted series: where each goes and the values not yet sent.
 struct VehiclePlots {
     signals: Vec<(Signal, EntityPath)>,
-    /// Per signal, the (time, value) pairs not yet sent (see [`SCALAR_BATCH`]).
+    /// Per signal, the (time, value) pairs not yet sent (see [`LIVE_BATCH`]).
     pending: Vec<(Vec<f64>, Vec<f64>)>,
     /// Records since the scalars were last sent.
     pending_records: usize,
+    /// Records to buffer before sending ([`batch_records`]).
+    batch: usize,
 }
 
 impl VehiclePlots {
@@ -453,6 +482,7 @@ impl VehiclePlots {
         rec: &RecordingStream,
         n_rotors: usize,
         root: &str,
+        batch: usize,
     ) -> ::rerun::RecordingStreamResult<VehiclePlots> {
         let signals: Vec<(Signal, EntityPath)> = Signal::all(n_rotors)
             .into_iter()
@@ -471,11 +501,12 @@ impl VehiclePlots {
         Ok(VehiclePlots {
             pending: vec![(Vec::new(), Vec::new()); signals.len()],
             pending_records: 0,
+            batch,
             signals,
         })
     }
 
-    /// Buffers the record's values; sends them once [`SCALAR_BATCH`] records are waiting.
+    /// Buffers the record's values; sends them once `batch` records are waiting.
     fn push(
         &mut self,
         rec: &RecordingStream,
@@ -489,7 +520,7 @@ impl VehiclePlots {
             }
         }
         self.pending_records += 1;
-        if self.pending_records >= SCALAR_BATCH {
+        if self.pending_records >= self.batch {
             self.send(rec, timeline)?;
         }
         Ok(())
@@ -567,7 +598,7 @@ impl Flight {
 /// point, trail.
 ///
 /// Their per-record values are buffered and sent as one column chunk per entity every
-/// [`SCALAR_BATCH`] records, like the scalars: logged row by row they were seven SDK rows a
+/// `batch` records, like the scalars: logged row by row they were seven SDK rows a
 /// record (a transform, four arrows, the wind, the reference point) plus the trail head, and
 /// most of a saved recording's cost.
 struct VehicleScene {
@@ -581,6 +612,8 @@ struct VehicleScene {
     trail_segment: usize,
     /// An articulated airframe's moving links (`world/quad/links/<link>`), by link index.
     links: Vec<EntityPath>,
+    /// Records to buffer before sending ([`batch_records`]).
+    batch: usize,
     /// What has been recorded since the last [`VehicleScene::send`].
     pending: PendingScene,
 }
@@ -601,7 +634,7 @@ struct PendingScene {
 
 impl VehicleScene {
     /// The entities of the vehicle `info` describes, under `root`.
-    fn new(info: &FlightInfo<'_>, root: &str, segment_len: usize) -> VehicleScene {
+    fn new(info: &FlightInfo<'_>, root: &str, segment_len: usize, batch: usize) -> VehicleScene {
         let at = |p: &str| EntityPath::from(paths::at(root, p));
         let n_rotors = info.airframe.rotors.len();
         VehicleScene {
@@ -618,6 +651,7 @@ impl VehicleScene {
             trail_head: at(paths::TRAIL_HEAD),
             trail: Vec::with_capacity(segment_len + 1),
             trail_segment: 0,
+            batch,
             links: info
                 .airframe
                 .articulation
@@ -638,7 +672,7 @@ impl VehicleScene {
 
     /// Buffers the record's pose, arrows, reference point and trail head; logs a finished
     /// trail segment at once (the timeline is already set). Sends the buffer when it holds
-    /// [`SCALAR_BATCH`] records.
+    /// `batch` records.
     fn step(
         &mut self,
         rec: &RecordingStream,
@@ -677,7 +711,7 @@ impl VehicleScene {
         self.pending
             .trail_heads
             .push(LineStrip3D::from_iter(self.trail.iter().copied()));
-        if self.pending.times.len() >= SCALAR_BATCH {
+        if self.pending.times.len() >= self.batch {
             self.send(rec, timeline)?;
         }
         Ok(())
@@ -750,5 +784,20 @@ mod tests {
             super::super::DEFAULT_CONNECT_URL,
             ::rerun::DEFAULT_CONNECT_URL
         );
+    }
+
+    /// A watching viewer gets each simulated second (at 100 Hz) as it is flown; a recording
+    /// that only goes to files is sent in fewer, larger chunks, whatever else was asked for.
+    #[test]
+    fn a_viewer_is_fed_every_second_and_files_in_larger_chunks() {
+        use super::{batch_records, RerunMode, FILE_BATCH, LIVE_BATCH};
+        let file = RerunMode::Save("a.rrd".into());
+        assert_eq!(batch_records(std::slice::from_ref(&file)), FILE_BATCH);
+        assert_eq!(batch_records(&[]), FILE_BATCH);
+        for viewer in [RerunMode::Spawn, RerunMode::Connect(None)] {
+            assert_eq!(batch_records(&[file.clone(), viewer.clone()]), LIVE_BATCH);
+            assert_eq!(batch_records(&[viewer, file.clone()]), LIVE_BATCH);
+        }
+        const { assert!(LIVE_BATCH <= 100 && FILE_BATCH > LIVE_BATCH) };
     }
 }
