@@ -192,6 +192,16 @@ mod tests {
         assert_eq!(d.clipped, 1);
         let d = desired_roll_pitch(2.0, 0.0, 0.0);
         assert_eq!((d.roll, d.pitch, d.clipped), (0.0, FRAC_PI_2, 1));
+        // The other way: the largest tilt towards the request, not away from it.
+        let d = desired_roll_pitch(0.0, 3.0, 0.0);
+        assert_eq!((d.roll, d.clipped), (-FRAC_PI_2, 1));
+        let d = desired_roll_pitch(-2.0, 0.0, 0.0);
+        assert_eq!((d.roll, d.pitch, d.clipped), (0.0, -FRAC_PI_2, 1));
+        // Exactly the largest tilt is feasible: met, not counted as a clip.
+        let d = desired_roll_pitch(0.0, -1.0, 0.0);
+        assert_eq!((d.roll, d.clipped), (FRAC_PI_2, 0));
+        let d = desired_roll_pitch(1.0, 0.0, 0.0);
+        assert_eq!((d.roll, d.pitch, d.clipped), (0.0, FRAC_PI_2, 0));
         let d = desired_roll_pitch(f64::NAN, 0.0, 0.0);
         assert!(d.roll.is_nan(), "NaN input must not be hidden");
     }
