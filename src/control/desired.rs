@@ -234,6 +234,22 @@ mod tests {
     }
 
     #[test]
+    fn a_backward_or_nan_step_holds_the_filter() {
+        let mut f = DerivativeFilter::new(50.0, 0.7);
+        f.update(0.0, 0.0);
+        let moving = f.update(1e-2, 0.4);
+        assert!(moving.rate > 0.0);
+        // Time that did not advance moves nothing: the same rate, and a NaN step (a broken
+        // clock) does not poison the estimates that follow.
+        for dt in [-1e-2, f64::NAN, 0.0] {
+            let held = f.update(dt, 0.4);
+            assert_eq!(held.rate, moving.rate, "dt = {dt}");
+            assert!(held.accel.is_finite(), "dt = {dt}");
+        }
+        assert!(f.update(1e-2, 0.4).rate.is_finite());
+    }
+
+    #[test]
     fn filter_is_stable_at_a_coarse_period() {
         let mut f = DerivativeFilter::new(50.0, 0.7);
         f.update(0.0, 0.0);
