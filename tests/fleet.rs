@@ -72,7 +72,11 @@ fn two_vehicles_flown_into_each_other_crash_naming_each_other_at_the_first_conta
         );
         // The flight's clock: tick k (from 0) read the state at k·dt.
         let k = gaps.len() as f64;
-        assert!((flight.time() - k * dt).abs() < 1e-9, "tick {k}: {}", flight.time());
+        assert!(
+            (flight.time() - k * dt).abs() < 1e-9,
+            "tick {k}: {}",
+            flight.time()
+        );
         gaps.push(
             flight
                 .world()

@@ -491,3 +491,44 @@ fn a_rope_never_stretches_beyond_its_length_over_a_20_s_swinging_flight() {
     );
     assert!(longest <= l + 1e-3, "rope stretched to {longest} m");
 }
+
+/// A flight's result carries its world's figures exactly when it has a world: the payload
+/// hover reports its rope — hanging still under the hovering vehicle, the rope carries the
+/// load's weight (tension ≈ m·g, never slack, swing small) — and the same vehicle alone
+/// reports no world at all.
+#[test]
+fn a_payload_flight_reports_its_rope_and_a_lone_vehicle_no_world() {
+    let path = common::root().join("scenarios/payload_hover_fuzzy.toml");
+    // The first 2 s, before the gust.
+    let sc = quadlab::scenario::load_scenario(&path, &["duration_s=2.0".to_string()]).unwrap();
+    let (result, _) = quadlab::runner::fly_in_memory(&sc, sc.file.seed).unwrap();
+    let world = result
+        .stats
+        .world
+        .as_ref()
+        .expect("a payload flight has world figures");
+    let rope = &world.attachments[0];
+    let weight_n = 0.1 * G;
+    println!(
+        "rope {:?}: tension mean {:.4} N, peak {:.4} N (weight {weight_n:.4} N), swing max {:.2e} rad, slack {} s",
+        rope.name, rope.tension_mean_n, rope.tension_peak_n, rope.swing_max_rad, rope.slack_time_s
+    );
+    assert_eq!(rope.name, "cable");
+    assert!((rope.tension_mean_n - weight_n).abs() < 0.05 * weight_n);
+    assert!(rope.tension_peak_n >= rope.tension_mean_n);
+    assert_eq!(rope.slack_time_s, 0.0);
+    assert!(rope.swing_max_rad < 0.05);
+
+    let lone = [
+        "duration_s=2.0".to_string(),
+        "body=[]".to_string(),
+        "attachment=[]".to_string(),
+    ];
+    let sc = quadlab::scenario::load_scenario(&path, &lone).unwrap();
+    assert!(
+        sc.layout.is_empty(),
+        "the overrides leave the vehicle alone"
+    );
+    let (result, _) = quadlab::runner::fly_in_memory(&sc, sc.file.seed).unwrap();
+    assert!(result.stats.world.is_none());
+}
