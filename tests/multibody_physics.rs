@@ -532,3 +532,58 @@ fn a_payload_flight_reports_its_rope_and_a_lone_vehicle_no_world() {
     let (result, _) = quadlab::runner::fly_in_memory(&sc, sc.file.seed).unwrap();
     assert!(result.stats.world.is_none());
 }
+
+/// A `[[release]]` lets go of the rope at its time: from there the payload falls freely
+/// (z = z_r + v_r·τ − ½gτ², it has no aerodynamics), the rope reports when it was released,
+/// and the vehicle, rid of the weight its controller was fighting, climbs.
+#[test]
+fn a_released_payload_falls_freely_and_the_vehicle_climbs() {
+    let path = common::root().join("scenarios/payload_hover_fuzzy.toml");
+    let overrides = [
+        "duration_s=1.4".to_string(),
+        r#"release=[{ attachment = "cable", at_s = 1.0 }]"#.to_string(),
+    ];
+    let sc = quadlab::scenario::load_scenario(&path, &overrides).unwrap();
+    let mut flight = quadlab::sim::Flight::new(sc.flight(sc.file.seed).unwrap()).unwrap();
+    let dt = sc.rates.dt();
+    let mut at_release = None;
+    let mut worst = 0.0_f64;
+    while flight.step(&mut []).unwrap().is_none() {
+        // After tick k the world is at (k + 1)·dt; the release acts at tick k = 1000.
+        let t = flight.time() + dt;
+        let payload = flight.world().body_state(0);
+        let vehicle_z = flight.truth().p_w.z;
+        match at_release {
+            None if t > 1.0 + 0.5 * dt => {
+                at_release = Some((t, payload.p_w, payload.v_w, vehicle_z))
+            }
+            Some((t_r, p_r, v_r, _)) => {
+                let tau = t - t_r;
+                let free_fall = p_r + v_r * tau + Vector3::new(0.0, 0.0, -0.5 * G * tau * tau);
+                worst = worst.max((payload.p_w - free_fall).norm());
+            }
+            None => {}
+        }
+    }
+    let (t_r, p_r, _, z_vehicle_r) = at_release.expect("the flight passed its release");
+    let end_payload = flight.world().body_state(0).p_w;
+    let end_vehicle_z = flight.truth().p_w.z;
+    println!(
+        "released at {t_r:.3} s at z = {:.4} m; 0.4 s later the payload is at z = {:.4} m, \
+         {worst:.2e} m from free fall; the vehicle {z_vehicle_r:.4} → {end_vehicle_z:.4} m",
+        p_r.z, end_payload.z
+    );
+    // rapier's substepped symplectic Euler lags the exact fall by g·τ·dt·(1/(2n))·… — for its
+    // n = 4 substeps g·τ·dt/8 at τ = 0.4 s (the same as a rigid body's, articulated_physics.rs).
+    let lag = G * 0.4 * dt / 8.0;
+    assert!(worst < 1.05 * lag, "free fall from the release: {worst} m off (lag {lag})");
+    assert!(p_r.z - end_payload.z > 0.3, "it fell");
+    assert!(
+        end_vehicle_z > z_vehicle_r,
+        "the vehicle climbs without the load"
+    );
+    let result = flight.into_result();
+    let rope = &result.stats.world.as_ref().unwrap().attachments[0];
+    let released = rope.released_at_s.expect("the rope reports its release");
+    assert!((released - 1.0).abs() <= dt, "released at {released} s");
+}

@@ -70,8 +70,9 @@ sim)
     # The tick: sim/flight.rs (faults and the schedule are plumbing around it).
     # tests/fleet.rs: the fleet's tick (several vehicles, their plants and names) lives here too.
     FILES=(src/sim/flight.rs)
+    # tests/multibody_physics.rs: a payload flight's world figures (observed and reported).
     TESTS=(--lib --test disturbance_directions --test numerical_faults --test ground_contact
-        --test fleet --test fly_announcements)
+        --test fleet --test fly_announcements --test multibody_physics)
     ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
