@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use quadlab::outcome::Outcome;
 use quadlab::scenario::load_scenario;
 use quadlab::sim::fly;
-use quadlab::telemetry::{FlightInfo, Recorder, StepRecord, TelemetryError};
+use quadlab::telemetry::{FlightInfo, Recorder, StepRecord, TelemetryError, WorldRecord};
 use quadlab::world::WorldLayout;
 use std::path::Path;
 
@@ -30,6 +30,8 @@ struct Capture {
     announced: Vec<Announced>,
     worlds: usize,
     records: Vec<(f64, Vector3<f64>)>,
+    /// The times of the world's records.
+    world_records: Vec<f64>,
 }
 
 impl Recorder for Capture {
@@ -65,6 +67,10 @@ impl Recorder for Capture {
     }
     fn begin_world(&mut self, _layout: &WorldLayout) -> Result<(), TelemetryError> {
         self.worlds += 1;
+        Ok(())
+    }
+    fn record_world(&mut self, r: &WorldRecord<'_>) -> Result<(), TelemetryError> {
+        self.world_records.push(r.t);
         Ok(())
     }
 }
@@ -200,4 +206,18 @@ fn every_vehicle_of_a_fleet_is_announced_once_with_its_own_airframe_and_the_flee
             );
         }
     }
+}
+
+#[test]
+fn the_world_is_recorded_with_the_vehicle_at_the_log_rate_only() {
+    // A payload on a rope, 0.5 s at 1 kHz logged at 100 Hz: the world's records (bodies,
+    // ropes) come at exactly the vehicle's logged instants, not at every physics step.
+    let c = flown(
+        "payload_hover_fuzzy.toml",
+        &["duration_s=0.5", "rates.log_hz=100.0"],
+    );
+    assert_eq!(c.worlds, 1);
+    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    assert_eq!(vehicle.len(), 51, "0 to 0.5 s at 100 Hz");
+    assert_eq!(c.world_records, vehicle);
 }

@@ -576,7 +576,10 @@ fn a_released_payload_falls_freely_and_the_vehicle_climbs() {
     // rapier's substepped symplectic Euler lags the exact fall by g·τ·dt·(1/(2n))·… — for its
     // n = 4 substeps g·τ·dt/8 at τ = 0.4 s (the same as a rigid body's, articulated_physics.rs).
     let lag = G * 0.4 * dt / 8.0;
-    assert!(worst < 1.05 * lag, "free fall from the release: {worst} m off (lag {lag})");
+    assert!(
+        worst < 1.05 * lag,
+        "free fall from the release: {worst} m off (lag {lag})"
+    );
     assert!(p_r.z - end_payload.z > 0.3, "it fell");
     assert!(
         end_vehicle_z > z_vehicle_r,
