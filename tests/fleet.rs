@@ -174,6 +174,10 @@ fn a_crash_ends_the_flight_for_those_two_only() {
         result.t_end, 4.0,
         "the flight went on to its end for the bystander"
     );
+    assert_eq!(
+        result.stats.steps, 4000,
+        "every physics step of 4 s at 1 kHz counted"
+    );
     // The contact is recorded with its time, pair and impulse.
     let contacts = &result
         .stats
