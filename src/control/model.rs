@@ -316,5 +316,21 @@ pub(crate) mod tests {
             .unwrap_err()
             .to_string()
             .contains("spin_signs[2]"));
+        // Drag and rotor inertia may be zero (the paper's model has no drag terms it cannot
+        // do without) but never negative: a negative drag would push the model along its
+        // velocity.
+        let mut m = paper_model();
+        m.kft.z = 0.0;
+        m.rotor_inertia_jr = 0.0;
+        assert!(m.validate().is_ok());
+        for field in ["kft[2]", "rotor_inertia_jr"] {
+            let mut m = paper_model();
+            match field {
+                "kft[2]" => m.kft.z = -0.01,
+                _ => m.rotor_inertia_jr = -1e-6,
+            }
+            let e = m.validate().unwrap_err().to_string();
+            assert!(e.contains(field), "{e}");
+        }
     }
 }
