@@ -201,6 +201,20 @@ fn a_crash_ends_the_flight_for_those_two_only() {
         closest < 0.75,
         "the two touched: centres within a span: {closest}"
     );
+    for p in &result.separations {
+        println!("{} – {}: {:.4} m at {:.3} s", p.a, p.b, p.min_m, p.at_s);
+    }
+    // The closest approach of the two is where they met, not where their wrecks lay; the
+    // bystander 5 m away was never near either.
+    let met = &result.separations[0];
+    assert_eq!((met.a.as_str(), met.b.as_str()), ("west", "east"));
+    // (They touch at the rotor arms first and close a little further as they tumble.)
+    let after = met.at_s - first.t;
+    assert!(
+        met.min_m == closest && (0.0..0.1).contains(&after),
+        "{met:?}"
+    );
+    assert!(result.separations[1..].iter().all(|p| p.min_m > 4.0));
 }
 
 fn noisy_single() -> String {
