@@ -220,4 +220,32 @@ fn the_world_is_recorded_with_the_vehicle_at_the_log_rate_only() {
     let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
     assert_eq!(vehicle.len(), 51, "0 to 0.5 s at 100 Hz");
     assert_eq!(c.world_records, vehicle);
+
+    // A flight that ends early (here it climbs out of a 2.5 m envelope towards 3 m) logs its
+    // last instant for the world too.
+    let c = flown(
+        "payload_hover_fuzzy.toml",
+        &[
+            "duration_s=5.0",
+            "reference.p_w=[0.0, 0.0, 3.0]",
+            "physics.envelope_radius_m=2.5",
+        ],
+    );
+    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    let end = *vehicle.last().unwrap();
+    assert!(end < 5.0, "left the envelope at {end} s");
+    assert_eq!(c.world_records, vehicle);
+
+    // And one that its controller ends (NaN in the sensors at 0.2 s: diverged at the update).
+    let c = flown(
+        "payload_hover_fuzzy.toml",
+        &[
+            "duration_s=1.0",
+            r#"fault=[{ at_s = 0.205, kind = "sensor_nan" }]"#,
+        ],
+    );
+    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    let end = *vehicle.last().unwrap();
+    assert!((0.2..0.21).contains(&end), "diverged at {end} s");
+    assert_eq!(c.world_records, vehicle);
 }
