@@ -70,9 +70,11 @@ sim)
     # The tick: sim/flight.rs (faults and the schedule are plumbing around it).
     # tests/fleet.rs: the fleet's tick (several vehicles, their plants and names) lives here too.
     FILES=(src/sim/flight.rs)
-    # tests/multibody_physics.rs: a payload flight's world figures (observed and reported).
+    # tests/multibody_physics.rs: a payload flight's world figures (observed and reported);
+    # downwash, body_sensors, joint_sensors: the tick's wake, body and joint sensor paths.
     TESTS=(--lib --test disturbance_directions --test numerical_faults --test ground_contact
-        --test fleet --test fly_announcements --test multibody_physics)
+        --test fleet --test fly_announcements --test multibody_physics --test downwash
+        --test body_sensors --test joint_sensors)
     ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
