@@ -287,6 +287,29 @@ pub(crate) mod tests {
         assert_eq!(t.a7, 0.0);
     }
 
+    /// The paper's airframe has Ix = Iy, so a7 vanishes there; on a body with three different
+    /// moments the model's couplings (32) — ṗ = a1·q·r, q̇ = a4·p·r, ṙ = a7·p·q with b·U the
+    /// torques — must be Euler's equations I·ω̇ = τ − ω × I·ω.
+    #[test]
+    fn the_coupling_terms_are_eulers_equations_for_an_asymmetric_body() {
+        let mut m = paper_model();
+        m.inertia = Vector3::new(0.011, 0.023, 0.031);
+        let t = m.terms(GyroSign::Physical);
+        let i = nalgebra::Matrix3::from_diagonal(&m.inertia);
+        let omega = Vector3::new(0.7, -1.3, 2.1);
+        let euler = i.try_inverse().unwrap() * (-omega.cross(&(i * omega)));
+        let model = Vector3::new(
+            t.a1 * omega.y * omega.z,
+            t.a4 * omega.x * omega.z,
+            t.a7 * omega.x * omega.y,
+        );
+        assert!(
+            (model - euler).norm() < 1e-12 * euler.norm(),
+            "{model} vs {euler}"
+        );
+        assert!(t.a7 != 0.0);
+    }
+
     #[test]
     fn physical_gyro_sign_flips_a3_a6() {
         let m = paper_model();
