@@ -196,6 +196,24 @@ mod tests {
     use crate::control::model::tests::paper_model;
     use crate::types::rotor_zeros;
 
+    /// Each default loop on its double integrator, s² + kd·s + kp, has a double root: the
+    /// damping ratio kd / (2√kp) is 1, as `critically_damped` promises, on every axis.
+    #[test]
+    fn the_default_loops_are_critically_damped() {
+        let g = PidGains::default();
+        for (axis, k) in [
+            ("x", g.x),
+            ("y", g.y),
+            ("z", g.z),
+            ("φ", g.phi),
+            ("θ", g.theta),
+            ("ψ", g.psi),
+        ] {
+            let zeta = k.kd / (2.0 * k.kp.sqrt());
+            assert!((zeta - 1.0).abs() < 1e-12, "{axis}: ζ = {zeta}");
+        }
+    }
+
     fn rest_state() -> SensedState {
         SensedState {
             t: 0.0,
