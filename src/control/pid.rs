@@ -278,6 +278,31 @@ mod tests {
         assert_eq!(&cmd.u[1..], &[0.0, 0.0, 0.0]);
     }
 
+    /// The inner loop asks for the PD law's angular acceleration and commands the torque that
+    /// gives it to the nominal body (Ix·φ̈ = l·U2, Iy·θ̈ = l·U3, Iz·ψ̈ = U4): at rest with an
+    /// attitude error, b·U = kp·e on each axis.
+    #[test]
+    fn an_attitude_error_commands_the_torque_of_the_pd_law() {
+        let model = paper_model();
+        let g = PidParams::default().gains;
+        let mut pid = Pid::new(model.clone(), &PidParams::default()).unwrap();
+        let mut s = rest_state();
+        s.euler = Vector3::new(-0.1, 0.05, -0.2);
+        let cmd = pid.update(0.0, &s, &Reference::default());
+        let accel = [
+            cmd.u[1] * model.b1(),
+            cmd.u[2] * model.b2(),
+            cmd.u[3] * model.b3(),
+        ];
+        let pd = [g.phi.kp * 0.1, g.theta.kp * -0.05, g.psi.kp * 0.2];
+        for (axis, (a, want)) in accel.iter().zip(pd).enumerate() {
+            assert!(
+                (a - want).abs() < 1e-9 * want.abs(),
+                "axis {axis}: {a} vs {want}"
+            );
+        }
+    }
+
     #[test]
     fn bad_gain_is_named() {
         let mut params = PidParams::default();
