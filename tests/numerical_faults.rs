@@ -135,14 +135,20 @@ fn a_start_outside_the_envelope_ends_at_once() {
 
 #[test]
 fn a_runaway_state_ends_as_diverged_with_its_reason() {
-    let (_dir, out) = fly("", &["initial.body_rates=[2000.0, 0.0, 0.0]"]);
-    println!("runaway: {}", ended(&out));
-    match ended(&out) {
-        Outcome::Diverged { t, reason } => {
-            assert_eq!(*t, 0.0);
-            assert!(reason.contains("beyond any flight"), "{reason}");
+    // A body rate or a speed beyond any flight, each on its own (well inside the envelope).
+    for runaway in [
+        "initial.body_rates=[2000.0, 0.0, 0.0]",
+        "initial.velocity=[0.0, 0.0, 1500.0]",
+    ] {
+        let (_dir, out) = fly("", &[runaway]);
+        println!("runaway ({runaway}): {}", ended(&out));
+        match ended(&out) {
+            Outcome::Diverged { t, reason } => {
+                assert_eq!(*t, 0.0);
+                assert!(reason.contains("beyond any flight"), "{reason}");
+            }
+            other => panic!("expected Diverged, got {other}"),
         }
-        other => panic!("expected Diverged, got {other}"),
     }
 }
 
