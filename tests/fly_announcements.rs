@@ -75,6 +75,13 @@ impl Recorder for Capture {
     }
 }
 
+impl Capture {
+    /// The times of vehicle 0's records.
+    fn record_times(&self) -> Vec<f64> {
+        self.records.iter().map(|(t, _)| *t).collect()
+    }
+}
+
 fn flown(file: &str, overrides: &[&str]) -> Capture {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenarios")
@@ -217,7 +224,7 @@ fn the_world_is_recorded_with_the_vehicle_at_the_log_rate_only() {
         &["duration_s=0.5", "rates.log_hz=100.0"],
     );
     assert_eq!(c.worlds, 1);
-    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    let vehicle = c.record_times();
     assert_eq!(vehicle.len(), 51, "0 to 0.5 s at 100 Hz");
     assert_eq!(c.world_records, vehicle);
 
@@ -231,7 +238,7 @@ fn the_world_is_recorded_with_the_vehicle_at_the_log_rate_only() {
             "physics.envelope_radius_m=2.5",
         ],
     );
-    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    let vehicle = c.record_times();
     let end = *vehicle.last().unwrap();
     assert!(end < 5.0, "left the envelope at {end} s");
     assert_eq!(c.world_records, vehicle);
@@ -244,7 +251,7 @@ fn the_world_is_recorded_with_the_vehicle_at_the_log_rate_only() {
             r#"fault=[{ at_s = 0.205, kind = "sensor_nan" }]"#,
         ],
     );
-    let vehicle: Vec<f64> = c.records.iter().map(|(t, _)| *t).collect();
+    let vehicle = c.record_times();
     let end = *vehicle.last().unwrap();
     assert!((0.2..0.21).contains(&end), "diverged at {end} s");
     assert_eq!(c.world_records, vehicle);

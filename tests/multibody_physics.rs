@@ -573,8 +573,8 @@ fn a_released_payload_falls_freely_and_the_vehicle_climbs() {
          {worst:.2e} m from free fall; the vehicle {z_vehicle_r:.4} → {end_vehicle_z:.4} m",
         p_r.z, end_payload.z
     );
-    // rapier's substepped symplectic Euler lags the exact fall by g·τ·dt·(1/(2n))·… — for its
-    // n = 4 substeps g·τ·dt/8 at τ = 0.4 s (the same as a rigid body's, articulated_physics.rs).
+    // rapier's substepped symplectic Euler lags the exact fall by g·τ·dt/(2n): g·τ·dt/8 for
+    // its n = 4 substeps, at τ = 0.4 s (the same as a rigid body's, articulated_physics.rs).
     let lag = G * 0.4 * dt / 8.0;
     assert!(
         worst < 1.05 * lag,

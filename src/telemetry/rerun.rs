@@ -446,7 +446,8 @@ const LIVE_BATCH: usize = 100;
 ///
 /// Nobody is waiting for the data, and what a chunk costs the SDK's file encoder is mostly
 /// per chunk (its schema and metadata), not per row: ten times fewer chunks took a saved
-/// 10 s flight from 138 ms to 119 ms and its `.rrd` from 2.17 MB to 1.67 MB (BENCHMARKS.md).
+/// 10 s flight's whole process from 710.7 M to 555.8 M instructions and its `.rrd` from
+/// 2.17 MB to 1.67 MB (BENCHMARKS.md).
 /// 1000 records are 10 simulated seconds at 100 Hz, 1 s at 1 kHz: long flights still send
 /// while they fly, so the encoder thread works beside the flight, not after it.
 const FILE_BATCH: usize = 1000;
