@@ -83,3 +83,56 @@ fn bad_campaign_input_exits_2_and_names_file_and_key() {
         assert!(err.contains(expect), "case {i} names no `{expect}`: {err}");
     }
 }
+
+/// A campaign loads its airframe once (`AirframeCache`): every flight flies the URDF as it was
+/// when the campaign was loaded, even if the file is edited while the campaign runs; a campaign
+/// loaded after the edit flies the new one.
+#[test]
+fn a_campaign_flies_the_airframe_it_was_loaded_with() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let urdf = dir.path().join("quad.urdf");
+    let original = std::fs::read_to_string(root.join("models/zeghlache_quadrotor.urdf")).unwrap();
+    std::fs::write(&urdf, &original).unwrap();
+    let base = std::fs::read_to_string(root.join("scenarios/paper_step_fuzzy.toml"))
+        .unwrap()
+        .replace("../models/zeghlache_quadrotor.urdf", "quad.urdf");
+    std::fs::write(dir.path().join("base.toml"), base).unwrap();
+    let campaign_path = dir.path().join("campaign.toml");
+    std::fs::write(
+        &campaign_path,
+        r#"base = "base.toml"
+flights = 2
+seed = 3
+[set]
+duration_s = 0.5
+"rates.log_hz" = 100.0
+[[sample]]
+key = "mismatch.mass"
+dist = "uniform"
+low = 0.9
+high = 1.1
+"#,
+    )
+    .unwrap();
+    let campaign = load_campaign(&campaign_path).expect("campaign loads");
+    let before = campaign.fly(1).expect("flies");
+    // The body twice as heavy: a different flight if it were read again.
+    assert_eq!(original.matches(r#"<mass value="0.486"/>"#).count(), 1);
+    std::fs::write(
+        &urdf,
+        original.replace(r#"<mass value="0.486"/>"#, r#"<mass value="0.972"/>"#),
+    )
+    .unwrap();
+    let after_edit = campaign.fly(1).expect("flies");
+    assert_eq!(
+        serde_json::to_string(&before).unwrap(),
+        serde_json::to_string(&after_edit).unwrap()
+    );
+    let reloaded = load_campaign(&campaign_path).expect("campaign loads");
+    let heavier = reloaded.fly(1).expect("flies");
+    assert_ne!(
+        serde_json::to_string(&before.metrics).unwrap(),
+        serde_json::to_string(&heavier.metrics).unwrap()
+    );
+}

@@ -2,6 +2,7 @@
 
 mod articulation;
 mod attributes;
+mod cache;
 mod coefficients;
 mod collision_mesh;
 mod error;
@@ -16,6 +17,7 @@ mod urdf;
 mod xml_guard;
 
 pub use articulation::{ArticulatedJoint, ArticulatedLink, Articulation, JointKind};
+pub use cache::AirframeCache;
 pub use collision_mesh::{MeshCollision, HULL_MESH_FORMATS};
 pub use error::AirframeError;
 pub use extension::{

@@ -30,7 +30,7 @@ pub struct LoadedAirframe {
 }
 
 /// How to load: where `package://` meshes are looked for, and what a collision mesh becomes.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct LoadOptions {
     /// Directories holding (or being) ROS packages.
     pub package_path: PackagePath,

@@ -4,12 +4,14 @@ use super::error::CampaignError;
 use super::record::{FlightRecord, KeyMetrics, VehicleRecord};
 use super::sample::{draw, FlightParams};
 use super::spec::{CampaignFile, OnInvalid};
+use crate::airframe::AirframeCache;
 use crate::metrics::FlightMetrics;
 use crate::rng::derive_seed;
 use crate::runner::fly_in_memory_with;
-use crate::scenario::{describe_toml_error, parse_scenario, Scenario, ScenarioError};
+use crate::scenario::{describe_toml_error, parse_scenario_with, Scenario, ScenarioError};
 use crate::sim::FlightResult;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Stream of a flight's seed that its sampling generator is derived from. Wind terms use the
 /// small streams 0, 1, …, so a large constant keeps the two apart.
@@ -33,6 +35,8 @@ pub struct Campaign {
     base_text: String,
     /// `[set]` as `key=value` assignments, in the order applied.
     set: Vec<String>,
+    /// The airframes its flights load, each once (shared by its clones and variants).
+    airframes: Arc<AirframeCache>,
 }
 
 /// Loads and validates a campaign: the file, its base scenario with `[set]` applied, and the
@@ -69,13 +73,14 @@ pub fn load_campaign(path: &Path) -> Result<Campaign, CampaignError> {
         base_path,
         base_text,
         set,
+        airframes: Arc::default(),
     };
-    parse_scenario(&campaign.base_text, &campaign.base_path, &campaign.set).map_err(|source| {
-        CampaignError::Base {
+    campaign
+        .parse(&campaign.set)
+        .map_err(|source| CampaignError::Base {
             campaign: path.to_path_buf(),
             source: Box::new(source),
-        }
-    })?;
+        })?;
     campaign.check_sample_keys()?;
     campaign.scenario(0)?;
     Ok(campaign)
@@ -88,14 +93,20 @@ impl Campaign {
     pub fn with_overrides(&self, extra: &[String]) -> Result<Campaign, CampaignError> {
         let mut variant = self.clone();
         variant.set.extend(extra.iter().cloned());
-        parse_scenario(&variant.base_text, &variant.base_path, &variant.set).map_err(|source| {
-            CampaignError::Base {
+        variant
+            .parse(&variant.set)
+            .map_err(|source| CampaignError::Base {
                 campaign: self.path.clone(),
                 source: Box::new(source),
-            }
-        })?;
+            })?;
         variant.scenario(0)?;
         Ok(variant)
+    }
+
+    /// The base scenario with `overrides` applied, validated; its airframes loaded once per
+    /// campaign.
+    fn parse(&self, overrides: &[String]) -> Result<Scenario, ScenarioError> {
+        parse_scenario_with(&self.base_text, &self.base_path, overrides, &self.airframes)
     }
 
     /// The seed flight `index` flies with.
@@ -110,9 +121,7 @@ impl Campaign {
         let params = self.params(0, 0);
         for (i, assignment) in params.overrides.iter().enumerate() {
             let overrides: Vec<String> = self.set.iter().chain([assignment]).cloned().collect();
-            if let Err(e @ ScenarioError::OverrideKey { .. }) =
-                parse_scenario(&self.base_text, &self.base_path, &overrides)
-            {
+            if let Err(e @ ScenarioError::OverrideKey { .. }) = self.parse(&overrides) {
                 return Err(CampaignError::Invalid {
                     path: self.path.clone(),
                     field: format!("sample[{i}].key"),
@@ -151,7 +160,7 @@ impl Campaign {
             params.redraws = attempt;
             let overrides: Vec<String> =
                 self.set.iter().chain(&params.overrides).cloned().collect();
-            match parse_scenario(&self.base_text, &self.base_path, &overrides) {
+            match self.parse(&overrides) {
                 Ok(scenario) => return Ok((scenario, params)),
                 // A key that does not exist is wrong whatever is drawn for it: no redraw.
                 Err(e)

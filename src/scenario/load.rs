@@ -4,7 +4,7 @@ use super::error::ScenarioError;
 use super::schema::ScenarioFile;
 pub use super::toml_error::describe_toml_error;
 use super::validate::validate;
-use crate::airframe::AirframeModel;
+use crate::airframe::{AirframeCache, AirframeModel};
 use crate::sim::Rates;
 use std::path::{Path, PathBuf};
 
@@ -67,6 +67,17 @@ pub fn parse_scenario(
     path: &Path,
     overrides: &[String],
 ) -> Result<Scenario, ScenarioError> {
+    parse_scenario_with(text, path, overrides, &AirframeCache::default())
+}
+
+/// [`parse_scenario`], loading airframes through `airframes`: a caller that parses many
+/// variants of one scenario (a campaign's flights) loads each URDF once.
+pub fn parse_scenario_with(
+    text: &str,
+    path: &Path,
+    overrides: &[String],
+    airframes: &AirframeCache,
+) -> Result<Scenario, ScenarioError> {
     let toml_error = |e: toml::de::Error| ScenarioError::Toml {
         path: path.to_path_buf(),
         message: describe_toml_error(text, &e),
@@ -84,7 +95,7 @@ pub fn parse_scenario(
             .try_into()
             .map_err(|e| blame_override(text, path, &base, overrides, &e))?
     };
-    let mut scenario = validate(command_line_paths(file, overrides), path)
+    let mut scenario = validate(command_line_paths(file, overrides), path, airframes)
         .map_err(|e| blame_invalid(e, overrides))?;
     scenario.overrides = overrides.to_vec();
     Ok(scenario)

@@ -15,6 +15,9 @@ mod world_layout;
 pub use error::ScenarioError;
 pub use fleet::ScenarioVehicle;
 pub use joints::{JointModeKind, JointReferenceSpec, JointSpec};
-pub use load::{describe_toml_error, load_scenario, parse_scenario, Scenario, MAX_SCENARIO_BYTES};
+pub use load::{
+    describe_toml_error, load_scenario, parse_scenario, parse_scenario_with, Scenario,
+    MAX_SCENARIO_BYTES,
+};
 pub use mismatch::apply as apply_mismatch;
 pub use schema::*;

@@ -5,7 +5,7 @@ use super::fleet::ScenarioVehicle;
 use super::load::Scenario;
 use super::schema::ScenarioFile;
 use crate::actuation::{Mixer, MotorKind};
-use crate::airframe::{load_airframe_with, LoadOptions, PackagePath};
+use crate::airframe::{AirframeCache, LoadOptions, PackagePath};
 use crate::control::ControlError;
 use crate::control::ControllerContext;
 use crate::reference::ReferenceError;
@@ -13,8 +13,13 @@ use crate::sim::{FaultKind, RateError, Rates};
 use crate::wind::WindError;
 use std::path::{Path, PathBuf};
 
-/// Checks `file` (read from `path`) and loads its airframe.
-pub fn validate(mut file: ScenarioFile, path: &Path) -> Result<Scenario, ScenarioError> {
+/// Checks `file` (read from `path`) and loads its airframe through `airframes` (a fleet's
+/// vehicles of one airframe, or a campaign's flights, load each URDF once).
+pub fn validate(
+    mut file: ScenarioFile,
+    path: &Path,
+    airframes: &AirframeCache,
+) -> Result<Scenario, ScenarioError> {
     let c = FieldChecks { path };
     c.positive("duration_s", file.duration_s)?;
     c.positive("physics.rate_hz", file.physics.rate_hz)?;
@@ -50,7 +55,14 @@ pub fn validate(mut file: ScenarioFile, path: &Path) -> Result<Scenario, Scenari
     let mut warnings = Vec::new();
     let mut vehicles = Vec::with_capacity(drafts.len());
     for draft in drafts {
-        vehicles.push(check_vehicle(draft, &file, &rates, path, &mut warnings)?);
+        vehicles.push(check_vehicle(
+            draft,
+            &file,
+            &rates,
+            path,
+            airframes,
+            &mut warnings,
+        )?);
     }
     if file.vehicle.is_empty() {
         // The one vehicle's motors with the airframe's numbers, as the file is read back.
@@ -125,6 +137,7 @@ fn check_vehicle(
     file: &ScenarioFile,
     rates: &Rates,
     path: &Path,
+    airframes: &AirframeCache,
     warnings: &mut Vec<String>,
 ) -> Result<ScenarioVehicle, ScenarioError> {
     let c = FieldChecks { path };
@@ -195,12 +208,11 @@ fn check_vehicle(
         package_path: PackagePath::with_environment(&package_dirs),
         mesh_collision: section.mesh_collision,
     };
-    let loaded =
-        load_airframe_with(&model_path, sidecar.as_deref(), &options).map_err(|source| {
-            ScenarioError::Airframe {
-                scenario: path.to_path_buf(),
-                source,
-            }
+    let loaded = airframes
+        .load(&model_path, sidecar.as_deref(), &options)
+        .map_err(|source| ScenarioError::Airframe {
+            scenario: path.to_path_buf(),
+            source,
         })?;
     let airframe = loaded.model;
     warnings.extend(loaded.warnings);
