@@ -89,22 +89,8 @@ reference = {{ kind = "hover", p_w = [{aside_m}, 0.0, {z}] }}
 
 /// Total rotor thrust of (upper, lower) at t = 0, both at their hover rotor speed, N.
 fn thrusts_at_start(text: &str) -> (f64, f64) {
-    let sc = parse_scenario(text, Path::new("downwash_test.toml"), &[]).expect("scenario loads");
-    let mut flight = Flight::new(sc.flight(1).unwrap()).unwrap();
-    let mut upper = ForVehicle {
-        vehicle: 0,
-        inner: MemoryRecorder::new(),
-    };
-    let mut lower = ForVehicle {
-        vehicle: 1,
-        inner: MemoryRecorder::new(),
-    };
-    {
-        let mut recorders: [&mut dyn Recorder; 2] = [&mut upper, &mut lower];
-        flight.step(&mut recorders).unwrap();
-    }
-    let total = |r: &ForVehicle<MemoryRecorder>| r.inner.log().records[0].thrusts.iter().sum();
-    (total(&upper), total(&lower))
+    let (upper, lower) = rotor_thrusts_at_start(text);
+    (upper.iter().sum(), lower.iter().sum())
 }
 
 /// The model's closed form for this pair with its defaults: the loss on four rotors each
