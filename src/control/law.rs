@@ -407,11 +407,11 @@ mod tests {
     /// extra state `λ·∫z`, whose derivative `λ·z` (0 at the clamp) enters ṡ analytically.
     fn check_cancellation(
         mut law: BacksteppingSmc,
+        m: &NominalModel,
         expected: Expected,
         gyro: GyroSign,
         integral: &IntegralParams,
     ) {
-        let m = paper_model();
         let r = reference();
         let omega_bar = 37.0;
         let mut model = IntegralModel::new(integral);
@@ -434,7 +434,7 @@ mod tests {
             let [phi_d, theta_d] = out.command.diagnostics.roll_pitch_desired;
             let [dphi, dtheta] = out.desired_derivatives;
             let [ux, uy] = out.ux_uy;
-            let xd = paper_model_rhs(&m, gyro, x, u, omega_bar);
+            let xd = paper_model_rhs(m, gyro, x, u, omega_bar);
             // Recompute the surfaces from their definition (37), plus the integral term.
             let a = |c| expected.alpha(c);
             let i = |c| model.term(c);
@@ -558,7 +558,8 @@ mod tests {
                 for integral in integral_cases() {
                     let params = BsmcParams { integral, ..params };
                     let law = BacksteppingSmc::bsmc(paper_model(), &params).unwrap();
-                    check_cancellation(law, Expected::Sign(params.gains), gyro, &integral);
+                    let expected = Expected::Sign(params.gains);
+                    check_cancellation(law, &paper_model(), expected, gyro, &integral);
                 }
             }
         }
@@ -581,9 +582,30 @@ mod tests {
                         let params = FuzzyBsmcParams { integral, ..params };
                         let law = BacksteppingSmc::fuzzy(paper_model(), &params).unwrap();
                         let expected = Expected::Fuzzy(params.gains, reading);
-                        check_cancellation(law, expected, gyro, &integral);
+                        check_cancellation(law, &paper_model(), expected, gyro, &integral);
                     }
                 }
+            }
+        }
+    }
+
+    /// The paper's airframe has Ix = Iy, so a7 = (Ix − Iy)/Iz is 0 and the yaw law's coupling
+    /// term a7·φ̇·θ̇ vanishes on it whatever its sign: the cancellation again on a body with
+    /// Ix = 1.5·Iy (a7 = 0.27).
+    #[test]
+    fn the_law_cancels_an_asymmetric_bodys_coupling() {
+        let mut m = paper_model();
+        m.inertia.x *= 1.5;
+        assert!(m.a7() > 0.2, "a7 = {}", m.a7());
+        for gyro in [GyroSign::Physical, GyroSign::Paper] {
+            let params = BsmcParams {
+                gyro_sign: gyro,
+                ..BsmcParams::default()
+            };
+            for integral in integral_cases() {
+                let params = BsmcParams { integral, ..params };
+                let law = BacksteppingSmc::bsmc(m.clone(), &params).unwrap();
+                check_cancellation(law, &m, Expected::Sign(params.gains), gyro, &integral);
             }
         }
     }
