@@ -83,3 +83,95 @@ fn a_drop_from_half_a_metre_comes_to_rest_on_the_ground() {
     assert!((t.p_w.z - resting_height()).abs() < 2e-3, "z = {}", t.p_w.z);
     assert!(t.v_w.norm() < 1e-3 && t.omega_b.norm() < 1e-2);
 }
+
+/// A paper airframe whose four rotors lose all their thrust at t = 0, 0.5 m up, over a ground
+/// of `policy` (`crash` or `allowed`), flown `duration_s` at 1 kHz.
+fn rotorless_drop_text(policy: &str, duration_s: f64) -> String {
+    let faults: String = (1..=4)
+        .map(|i| {
+            format!("[[fault]]\nat_s = 0.0\nkind = \"rotor_thrust_loss\"\nrotor = {i}\nfraction = 1.0\n")
+        })
+        .collect();
+    format!(
+        r#"name = "drop"
+duration_s = {duration_s}
+seed = 1
+[airframe]
+model = "{}"
+[physics]
+rate_hz = 1000.0
+ground = "{policy}"
+[rates]
+log_hz = 1000.0
+[initial]
+position = [0.0, 0.0, 0.5]
+[controller]
+kind = "fuzzy_bsmc"
+[reference]
+kind = "hover"
+p_w = [0.0, 0.0, 0.5]
+{faults}"#,
+        common::paper_model_path().display()
+    )
+}
+
+fn fly_text(text: &str) -> quadlab::runner::RunOutput {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("drop.toml");
+    std::fs::write(&path, text).unwrap();
+    common::fly_scenario_file_in(&path, &[], dir.path())
+}
+
+/// With `ground = "crash"` the fall ends at touchdown as `Crashed` on the ground, at the free
+/// fall's time and speed (the hub 0.025 m below the centre of mass touches after 0.475 m, less
+/// up to rapier's 2 cm prediction distance); with `ground = "allowed"` the same fall, identical
+/// up to that step, touches the ground at the same instant and the flight goes on to rest there.
+#[test]
+fn a_crash_ground_ends_the_fall_at_touchdown_and_an_allowed_one_is_landed_on() {
+    let crashed = fly_text(&rotorless_drop_text("crash", 1.0));
+    let quadlab::outcome::Outcome::Crashed {
+        t,
+        vertical_speed,
+        ref hit,
+        vehicle,
+    } = crashed.summary.outcome
+    else {
+        panic!("expected a crash, got {:?}", crashed.summary.outcome);
+    };
+    let (t_far, t_near) = (
+        (2.0 * (0.5 - resting_height()) / G).sqrt(),
+        (2.0 * (0.5 - resting_height() - 0.02) / G).sqrt(),
+    );
+    println!(
+        "crash ground: hit `{hit}` at t = {t:.3} s at {vertical_speed:.3} m/s (free fall: \
+         {t_near:.3}–{t_far:.3} s, g·t = {:.3} m/s)",
+        G * t
+    );
+    assert_eq!((hit.as_str(), vehicle), ("ground", false));
+    assert!(t >= t_near - 1e-3 && t <= t_far + 1e-3, "{t}");
+    assert!(
+        (vertical_speed + G * t).abs() < 0.01 * G * t,
+        "{vertical_speed}"
+    );
+    assert_eq!(crashed.summary.stats.first_contact_s, Some(t));
+
+    let landed = fly_text(&rotorless_drop_text("allowed", 1.0));
+    let last = landed.log.records.last().unwrap();
+    println!(
+        "allowed ground: {:?}, first contact {:?} s, at rest z = {:.4} m, |v| = {:.2e} m/s",
+        landed.summary.outcome,
+        landed.summary.stats.first_contact_s,
+        last.p_w.z,
+        last.v_w.norm()
+    );
+    assert!(matches!(
+        landed.summary.outcome,
+        quadlab::outcome::Outcome::Completed
+    ));
+    assert_eq!(landed.summary.stats.first_contact_s, Some(t));
+    assert!(
+        (last.p_w.z - resting_height()).abs() < 0.01,
+        "{}",
+        last.p_w.z
+    );
+}

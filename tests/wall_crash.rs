@@ -33,9 +33,14 @@ fn wall() -> ObstacleSpec {
 }
 
 fn scenario_text() -> String {
+    scenario_text_with("crash", 10.0)
+}
+
+/// The flight towards x = 3 m with the wall's `contact` policy, flown `duration_s`.
+fn scenario_text_with(contact: &str, duration_s: f64) -> String {
     format!(
         r#"name = "wall_crash"
-duration_s = 10.0
+duration_s = {duration_s}
 seed = 1
 
 [airframe]
@@ -61,7 +66,7 @@ p_w = [3.0, 0.0, 1.0]
 name = "wall"
 shape = {{ kind = "box", size_m = [0.1, 3.0, 3.0] }}
 position = [{}, 0.0, 1.5]
-contact = "crash"
+contact = "{contact}"
 "#,
         common::paper_model_path().display(),
         FACE_X + 0.05
@@ -130,4 +135,32 @@ fn a_flight_into_a_wall_crashes_at_the_first_contact_step() {
         d_before > d_last,
         "still approaching one step before ({d_before} m)"
     );
+}
+
+/// The same flight with the wall's `contact = "allowed"`: identical up to the step of the
+/// crash above, it touches the wall at that instant and flies on against it.
+#[test]
+fn an_allowed_wall_is_touched_and_flown_against() {
+    let fly = |contact: &str, duration_s: f64| {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("wall.toml");
+        std::fs::write(&path, scenario_text_with(contact, duration_s)).unwrap();
+        common::fly_scenario_file_in(&path, &[], dir.path())
+    };
+    let crashed = fly("crash", 10.0);
+    let Outcome::Crashed { t, .. } = crashed.summary.outcome else {
+        panic!("expected a crash, got {:?}", crashed.summary.outcome);
+    };
+    let touched = fly("allowed", t + 0.5);
+    let in_contact = touched.log.records.iter().filter(|r| r.in_contact).count();
+    println!(
+        "allowed wall: {:?}, first contact {:?} s (the crash wall's at {t:.3} s), {in_contact} \
+         of {} records in contact",
+        touched.summary.outcome,
+        touched.summary.stats.first_contact_s,
+        touched.log.records.len()
+    );
+    assert!(matches!(touched.summary.outcome, Outcome::Completed));
+    assert_eq!(touched.summary.stats.first_contact_s, Some(t));
+    assert!(in_contact > 100, "{in_contact}");
 }

@@ -535,8 +535,11 @@ impl Tick {
         logged: &mut bool,
     ) -> Result<Option<Outcome>, TelemetryError> {
         let truth = self.world.vehicle_truth(v);
+        // A crash reports the vertical speed the body hit with: the step that made the contact
+        // began with it, and rapier's contact response has already stopped the body in `truth`.
+        let vertical_speed_before = self.crafts[v].truth.v_w.z;
         self.crafts[v].truth = truth.clone();
-        if let Some(outcome) = self.check(v, &truth, setup) {
+        if let Some(outcome) = self.check(v, &truth, vertical_speed_before, setup) {
             let craft = &mut self.crafts[v];
             if craft.sensed.is_none() {
                 // Ended before the first sample (a start outside the envelope or beyond the
@@ -649,8 +652,15 @@ impl Tick {
         }
     }
 
-    /// Divergence, crash and envelope checks on vehicle `v`'s state at `t`.
-    fn check(&mut self, v: usize, truth: &TruthState, setup: &FlightSetup) -> Option<Outcome> {
+    /// Divergence, crash and envelope checks on vehicle `v`'s state at `t`; a crash reports
+    /// `impact_vz`, the vertical speed at the start of the step that made the contact.
+    fn check(
+        &mut self,
+        v: usize,
+        truth: &TruthState,
+        impact_vz: f64,
+        setup: &FlightSetup,
+    ) -> Option<Outcome> {
         let t = self.t;
         if !truth.is_finite() {
             return Some(Outcome::Diverged {
@@ -678,7 +688,7 @@ impl Tick {
         {
             return Some(Outcome::Crashed {
                 t,
-                vertical_speed: truth.v_w.z,
+                vertical_speed: impact_vz,
                 hit: "ground".into(),
                 vehicle: false,
             });
@@ -691,7 +701,7 @@ impl Tick {
             }
             return Some(Outcome::Crashed {
                 t,
-                vertical_speed: truth.v_w.z,
+                vertical_speed: impact_vz,
                 hit: crate::world::entity_name(hit, &setup.world),
                 vehicle: matches!(hit, Entity::Vehicle(_)),
             });

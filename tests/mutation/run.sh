@@ -71,10 +71,11 @@ sim)
     # tests/fleet.rs: the fleet's tick (several vehicles, their plants and names) lives here too.
     FILES=(src/sim/flight.rs)
     # tests/multibody_physics.rs: a payload flight's world figures (observed and reported);
-    # downwash, body_sensors, joint_sensors: the tick's wake, body and joint sensor paths.
+    # downwash, body_sensors, joint_sensors: the tick's wake, body and joint sensor paths;
+    # wall_crash (with ground_contact): what touching a crash or an allowed surface does.
     TESTS=(--lib --test disturbance_directions --test numerical_faults --test ground_contact
         --test fleet --test fly_announcements --test multibody_physics --test downwash
-        --test body_sensors --test joint_sensors)
+        --test body_sensors --test joint_sensors --test wall_crash)
     ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
