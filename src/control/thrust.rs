@@ -97,4 +97,27 @@ mod tests {
         assert_eq!(out.guards.tilt_denominator, 1);
         assert!((out.u1 - m.mass_kg * m.gravity / 0.1).abs() < 1e-9);
     }
+
+    /// A lateral acceleration no tilt can give (10 g sideways at hover thrust) is clipped to
+    /// the largest tilt, towards the demand, and counted once; a feasible one is not.
+    #[test]
+    fn an_impossible_lateral_demand_is_clipped_and_counted() {
+        let m = paper_model();
+        let guards = GuardParams::default();
+        let out = thrust_and_attitude(
+            &m,
+            &guards,
+            &[0.0; 12],
+            Vector3::new(0.0, 10.0 * m.gravity, 0.0),
+        );
+        assert_eq!(out.guards.arcsin_clipped, 1);
+        assert_eq!(out.guards.total(), 1);
+        assert!(
+            out.desired.roll < -1.0,
+            "rolls towards +y: {}",
+            out.desired.roll
+        );
+        let out = thrust_and_attitude(&m, &guards, &[0.0; 12], Vector3::new(0.0, 0.5, 0.0));
+        assert_eq!(out.guards.total(), 0);
+    }
 }
