@@ -166,6 +166,48 @@ fn nan_in_the_sensors_ends_as_diverged_at_the_fault() {
     assert_eq!(out.summary.stats.faults.len(), 1);
 }
 
+/// A sensor dropout of 0.3 s at 0.5 s: the controller reads the last measurement from before
+/// it (the ideal sensors read the truth exactly otherwise) while the vehicle climbs from 0.5 m
+/// to its 1 m hover, and reads the truth again from 0.8 s on.
+#[test]
+fn a_sensor_dropout_holds_the_last_measurement_for_its_duration() {
+    let (_dir, out) = fly(
+        "[[fault]]\nat_s = 0.5\nkind = \"sensor_dropout\"\nduration_s = 0.3\n",
+        &["initial.position=[0.0, 0.0, 0.5]", "duration_s=1.0"],
+    );
+    assert!(ended(&out).is_completed(), "{}", ended(&out));
+    let records = &out.log.records;
+    let at = |t: f64| {
+        records
+            .iter()
+            .find(|r| (r.t - t).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("a record at {t} s"))
+    };
+    let held = at(0.5).sensed.p_w;
+    assert!(held.z < at(0.5).p_w.z, "climbing: held {} m", held.z);
+    assert!(
+        held.z > at(0.49).p_w.z,
+        "from the last step before the fault"
+    );
+    for r in records
+        .iter()
+        .filter(|r| r.t > 0.5 - 1e-9 && r.t < 0.8 - 1e-9)
+    {
+        assert_eq!(r.sensed.p_w, held, "held at {} s", r.t);
+    }
+    let climbed = at(0.79).p_w.z - held.z;
+    println!(
+        "sensor dropout 0.5–0.8 s: sensed z held at {:.4} m while the body climbed {:.1} mm",
+        held.z,
+        climbed * 1e3
+    );
+    assert!(climbed > 0.01, "{climbed}");
+    for r in records.iter().filter(|r| r.t > 0.8 + 1e-9) {
+        assert_eq!(r.sensed.p_w, r.p_w, "the truth again at {} s", r.t);
+    }
+    assert_eq!(out.summary.stats.faults.len(), 1);
+}
+
 #[test]
 fn a_rotor_at_zero_thrust_ends_the_hover() {
     let (_dir, out) = fly(
