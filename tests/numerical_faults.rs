@@ -208,6 +208,46 @@ fn a_sensor_dropout_holds_the_last_measurement_for_its_duration() {
     assert_eq!(out.summary.stats.faults.len(), 1);
 }
 
+/// The flight's counters: one controller update per control period (250 Hz here, physics at
+/// 1 kHz; the first at t = 0, the last at the end), and the DC motors' steps at their voltage
+/// limits as the full-rate log shows them: a climb of 1 m from rest saturates them at 12 V, a
+/// descent of 1 m at 0 V.
+#[test]
+fn the_flight_counts_its_control_updates_and_its_motor_steps_at_the_limits() {
+    for (start_z, climbing) in [(0.0, true), (2.0, false)] {
+        let start = format!("initial.position=[0.0, 0.0, {start_z}]");
+        let (_dir, out) = fly(
+            "",
+            &[
+                &start,
+                "duration_s=2.0",
+                "rates.control_hz=250.0",
+                "rates.log_hz=1000.0",
+            ],
+        );
+        assert!(ended(&out).is_completed(), "{}", ended(&out));
+        let stats = &out.summary.stats;
+        let count = |at_limit: &dyn Fn(f64) -> bool| -> u64 {
+            out.log
+                .records
+                .iter()
+                .skip(1)
+                .map(|r| r.voltages.iter().filter(|&&u| at_limit(u)).count() as u64)
+                .sum()
+        };
+        let (high, low) = (count(&|u| u >= 12.0), count(&|u| u <= 0.0));
+        println!(
+            "from z = {start_z} m: {} physics steps, {} control updates; motor steps at 12 V \
+             {} (log {high}), at 0 V {} (log {low})",
+            stats.steps, stats.control_updates, stats.voltage_at_max, stats.voltage_at_min
+        );
+        assert_eq!(stats.steps, 2000);
+        assert_eq!(stats.control_updates, 501);
+        assert!(if climbing { high > 0 } else { low > 0 }, "{high}, {low}");
+        assert_eq!((stats.voltage_at_max, stats.voltage_at_min), (high, low));
+    }
+}
+
 #[test]
 fn a_rotor_at_zero_thrust_ends_the_hover() {
     let (_dir, out) = fly(
