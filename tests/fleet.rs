@@ -545,3 +545,37 @@ fn a_vehicle_s_airframe_path_on_the_command_line_is_relative_to_the_current_dire
         assert!(Path::new(&sc.vehicles[1].airframe_section.model).is_absolute());
     }
 }
+
+/// A vehicle's first contact is its first, whatever it touches later: `west` takes off from an
+/// allowed ground (first contact at its first step) and later flies into `east` in the air; its crash
+/// keeps t = 0 as its first contact, while `east`, which touched nothing before, gets the
+/// crash's instant.
+#[test]
+fn a_crash_after_a_take_off_keeps_the_ground_as_first_contact() {
+    let sc = scenario(
+        &collision_text(),
+        &[
+            "duration_s=4.0",
+            "physics.ground=\"allowed\"",
+            "vehicle.west.initial.position=[-1.5, 0.0, 0.025]",
+        ],
+    );
+    let result = quadlab::sim::fly(sc.flight(1).unwrap(), &mut []).unwrap();
+    let (west, east) = (&result.vehicles[0], &result.vehicles[1]);
+    println!(
+        "west: {} (first contact {:?} s); east: {} (first contact {:?} s)",
+        west.outcome, west.stats.first_contact_s, east.outcome, east.stats.first_contact_s
+    );
+    let Outcome::Crashed { t, ref hit, .. } = west.outcome else {
+        panic!("west crashes: {}", west.outcome);
+    };
+    assert_eq!(hit, "east");
+    assert!(t > 0.5, "in the air, after the take-off: {t}");
+    // Standing on the ground from the start, the contact is reported from the first step on.
+    let first = west
+        .stats
+        .first_contact_s
+        .expect("west stood on the ground");
+    assert!(first <= 1e-3 + 1e-12, "{first}");
+    assert_eq!(east.stats.first_contact_s, Some(t));
+}
