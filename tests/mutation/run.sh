@@ -104,7 +104,8 @@ repo="$(cd "$(dirname "$0")/../.." && pwd)"
 scratch="${QUADLAB_MUTANTS_DIR:-${TMPDIR:-/tmp}/quadlab-mutants}"
 timeout_s="${QUADLAB_MUTANT_TIMEOUT_S:-300}"
 build_timeout_s="${QUADLAB_MUTANT_BUILD_TIMEOUT_S:-900}"
-out="$repo/target/mutants/$module"
+# QUADLAB_MUTANTS_OUT: where the results go instead (two runs of one module side by side).
+out="${QUADLAB_MUTANTS_OUT:-$repo/target/mutants/$module}"
 
 mkdir -p "$scratch" "$out"
 # A fresh copy of the tracked and untracked-but-not-ignored files; target/ is kept between runs.
