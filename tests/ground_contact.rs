@@ -85,8 +85,8 @@ fn a_drop_from_half_a_metre_comes_to_rest_on_the_ground() {
 }
 
 /// A paper airframe whose four rotors lose all their thrust at t = 0, 0.5 m up, over a ground
-/// of `policy` (`crash` or `allowed`), flown `duration_s` at 1 kHz.
-fn rotorless_drop_text(policy: &str, duration_s: f64) -> String {
+/// of `policy` (`crash` or `allowed`), flown 1 s at 1 kHz.
+fn rotorless_drop_text(policy: &str) -> String {
     let faults: String = (1..=4)
         .map(|i| {
             format!("[[fault]]\nat_s = 0.0\nkind = \"rotor_thrust_loss\"\nrotor = {i}\nfraction = 1.0\n")
@@ -94,7 +94,7 @@ fn rotorless_drop_text(policy: &str, duration_s: f64) -> String {
         .collect();
     format!(
         r#"name = "drop"
-duration_s = {duration_s}
+duration_s = 1.0
 seed = 1
 [airframe]
 model = "{}"
@@ -115,20 +115,13 @@ p_w = [0.0, 0.0, 0.5]
     )
 }
 
-fn fly_text(text: &str) -> quadlab::runner::RunOutput {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("drop.toml");
-    std::fs::write(&path, text).unwrap();
-    common::fly_scenario_file_in(&path, &[], dir.path())
-}
-
 /// With `ground = "crash"` the fall ends at touchdown as `Crashed` on the ground, at the free
 /// fall's time and speed (the hub 0.025 m below the centre of mass touches after 0.475 m, less
 /// up to rapier's 2 cm prediction distance); with `ground = "allowed"` the same fall, identical
 /// up to that step, touches the ground at the same instant and the flight goes on to rest there.
 #[test]
 fn a_crash_ground_ends_the_fall_at_touchdown_and_an_allowed_one_is_landed_on() {
-    let crashed = fly_text(&rotorless_drop_text("crash", 1.0));
+    let crashed = common::fly_scenario_text(&rotorless_drop_text("crash"));
     let quadlab::outcome::Outcome::Crashed {
         t,
         vertical_speed,
@@ -155,7 +148,7 @@ fn a_crash_ground_ends_the_fall_at_touchdown_and_an_allowed_one_is_landed_on() {
     );
     assert_eq!(crashed.summary.stats.first_contact_s, Some(t));
 
-    let landed = fly_text(&rotorless_drop_text("allowed", 1.0));
+    let landed = common::fly_scenario_text(&rotorless_drop_text("allowed"));
     let last = landed.log.records.last().unwrap();
     println!(
         "allowed ground: {:?}, first contact {:?} s, at rest z = {:.4} m, |v| = {:.2e} m/s",

@@ -101,10 +101,7 @@ fn clearance_at(record: &quadlab::telemetry::StepRecord) -> f64 {
 
 #[test]
 fn a_flight_into_a_wall_crashes_at_the_first_contact_step() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("wall_crash.toml");
-    std::fs::write(&path, scenario_text()).unwrap();
-    let out = common::fly_scenario_file_in(&path, &[], dir.path());
+    let out = common::fly_scenario_text(&scenario_text());
     let Outcome::Crashed { t, ref hit, .. } = out.summary.outcome else {
         panic!("expected a crash, got {:?}", out.summary.outcome);
     };
@@ -141,12 +138,8 @@ fn a_flight_into_a_wall_crashes_at_the_first_contact_step() {
 /// crash above, it touches the wall at that instant and flies on against it.
 #[test]
 fn an_allowed_wall_is_touched_and_flown_against() {
-    let fly = |contact: &str, duration_s: f64| {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("wall.toml");
-        std::fs::write(&path, scenario_text_with(contact, duration_s)).unwrap();
-        common::fly_scenario_file_in(&path, &[], dir.path())
-    };
+    let fly =
+        |contact, duration_s| common::fly_scenario_text(&scenario_text_with(contact, duration_s));
     let crashed = fly("crash", 10.0);
     let Outcome::Crashed { t, .. } = crashed.summary.outcome else {
         panic!("expected a crash, got {:?}", crashed.summary.outcome);

@@ -62,6 +62,15 @@ pub fn fly_scenario_file_in(
     quadlab::runner::run_scenario(&scenario, &opts).expect("flight runs")
 }
 
+/// Flies scenario `text` (its paths absolute: it is written to a temporary directory first)
+/// with no CSV and no rerun, and returns its summary and log.
+pub fn fly_scenario_text(text: &str) -> quadlab::runner::RunOutput {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scenario.toml");
+    std::fs::write(&path, text).unwrap();
+    fly_scenario_file_in(&path, &[], dir.path())
+}
+
 /// Flies a shipped scenario with `overrides` into a temporary directory (no CSV, no rerun) and
 /// returns its summary and log.
 pub fn fly_scenario(name: &str, overrides: &[&str]) -> quadlab::runner::RunOutput {
