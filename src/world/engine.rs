@@ -11,6 +11,7 @@ use super::layout::{Anchor, WorldLayout};
 use super::multibody::{self, Articulated, JointDrive, JointState, RotorLoad, SystemState};
 use super::multibody_momentum::{MomentumCorrection, StepStart};
 use super::shape;
+use super::solver_passes;
 use super::spec::{ContactPolicy, MotionSpec, ShapeSpec};
 use crate::airframe::{AirframeModel, CollisionGeometry};
 use crate::plant::convert::{quat_to_na, quat_to_rapier, to_na, to_rapier};
@@ -197,6 +198,9 @@ impl World {
         }
         for (i, o) in layout.obstacles.iter().enumerate() {
             world.add_obstacle(i, o);
+        }
+        if solver_passes::has_nothing_to_constrain(&world.physics) {
+            solver_passes::drop_constraint_passes(&mut world.physics.integration_parameters);
         }
         world
     }

@@ -13,6 +13,7 @@ mod layout;
 mod multibody;
 mod multibody_momentum;
 mod shape;
+mod solver_passes;
 mod spec;
 mod stats;
 
