@@ -2,7 +2,7 @@
 # Runs every benchmark in one go and rewrites the figures table of BENCHMARKS.md from
 # criterion's estimates: ratios measured side by side, plus the machine they ran on.
 #
-#   benches/report.sh              run the benches, then rewrite the table
+#   benches/report.sh              run the benches (≈ 11 min), then rewrite the table
 #   benches/report.sh --no-run     only rewrite the table from the last run's estimates
 #   BENCH_ARGS="--warm-up-time 1" benches/report.sh   extra arguments for criterion
 #
@@ -18,7 +18,8 @@ run_info="$criterion_dir/quadlab-run.env"
 if [[ "${1:-}" != "--no-run" ]]; then
     load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
     # shellcheck disable=SC2086
-    cargo bench --bench tick --bench flight --bench campaign -- --noplot ${BENCH_ARGS:-}
+    cargo bench --bench tick --bench flight --bench campaign --bench multibody --bench fleet \
+        --bench articulated -- --noplot ${BENCH_ARGS:-}
     {
         echo "WHEN='$(date '+%Y-%m-%d %H:%M')'"
         echo "LOAD_BEFORE='$load_before'"
@@ -68,6 +69,16 @@ rows = [
     ("flight_10s", "record_rerun_save_100hz", "10 s flight, rerun save at 100 Hz"),
     ("campaign_200", "threads_1", "200 flights, 1 thread"),
     ("campaign_200", "threads_2", "200 flights, 2 threads"),
+    ("payload_flight_10s", "vehicle_only_record_off", "multi-body: 10 s flight, the vehicle alone"),
+    ("payload_flight_10s", "rope_payload_record_off", "multi-body: 10 s flight, 0.1 kg payload on a 1 m rope"),
+    ("fleet_world_step", "payload_each_record_off/1", "fleet: one tick, 1 vehicle with its rope payload"),
+    ("fleet_world_step", "payload_each_record_off/4", "fleet: one tick, 4 vehicles, each with its payload"),
+    ("fleet_world_step", "payload_each_record_off/16", "fleet: one tick, 16 vehicles, each with its payload"),
+    ("articulated_flight_10s", "rigid_record_off", "articulated: 10 s flight, the rigid airframe"),
+    ("articulated_flight_10s", "arm_record_off", "articulated: 10 s flight, the arm vehicle (2 driven joints)"),
+    ("articulated_tick", "rigid", "articulated: one tick, rigid airframe"),
+    ("articulated_tick", "arm", "articulated: one tick, arm vehicle"),
+    ("articulated_tick", "arm_unprojected", "articulated: one tick, arm vehicle without the momentum projection"),
 ]
 t = {}
 lines = ["| benchmark | what | median | 95 % CI |", "|---|---|---:|---|"]
@@ -85,16 +96,30 @@ def ratio(a, b):
     return t[a] / t[b] if a in t and b in t else float("nan")
 
 full, bare = "tick/full_loop", "tick/rapier_bare_step"
-rtf = 10e9 / t["flight_10s/record_off"] if "flight_10s/record_off" in t else float("nan")
+
+def rtf(flight):
+    return 10e9 / t[flight] if flight in t else float("nan")
+
+def per_vehicle(n):
+    return ratio(f"fleet_world_step/payload_each_record_off/{n}", "fleet_world_step/payload_each_record_off/1") / n
+
 figures = [
-    ("full tick ÷ rapier's bare step", ratio(full, bare), "≤ 1.3", lambda v: v <= 1.3, "{:.2f}"),
+    ("full closed-loop tick, µs", t.get(full, float("nan")) / 1e3, "≤ 2.0 (issue 17)", lambda v: v <= 2.0, "{:.2f}"),
+    ("full tick ÷ rapier's bare step", ratio(full, bare), "≤ 1.3 (issue 8)", lambda v: v <= 1.3, "{:.2f}"),
     ("full tick ÷ rapier's bare step of the body with its colliders", ratio(full, "tick/rapier_bare_step_with_colliders"), "—", None, "{:.2f}"),
     ("full tick ÷ RK4 floor", ratio(full, "tick/rk4_floor"), "—", None, "{:.1f}"),
     ("rapier's bare step ÷ RK4 floor", ratio(bare, "tick/rk4_floor"), "—", None, "{:.1f}"),
-    ("real-time factor, 10 s flight at 1 kHz, recording off", rtf, "≥ 400", lambda v: v >= 400, "{:.0f}"),
+    ("real-time factor, 10 s flight at 1 kHz, recording off", rtf("flight_10s/record_off"), "≥ 500 (issue 17)", lambda v: v >= 500, "{:.0f}"),
     ("2-thread campaign speed-up (1 thread ÷ 2 threads)", ratio("campaign_200/threads_1", "campaign_200/threads_2"), "≥ 1.9", lambda v: v >= 1.9, "{:.2f}"),
     ("CSV at 100 Hz: added wall time", ratio("flight_10s/record_csv_100hz", "flight_10s/record_off") - 1, "—", None, "{:+.1%}"),
     ("rerun save at 100 Hz: added wall time", ratio("flight_10s/record_rerun_save_100hz", "flight_10s/record_off") - 1, "≤ +30 %", lambda v: v <= 0.30, "{:+.1%}"),
+    ("multi-body: real-time factor, vehicle + rope payload", rtf("payload_flight_10s/rope_payload_record_off"), "—", None, "{:.0f}"),
+    ("multi-body: rope payload flight ÷ the vehicle alone", ratio("payload_flight_10s/rope_payload_record_off", "payload_flight_10s/vehicle_only_record_off"), "—", None, "{:.2f}"),
+    ("fleet: tick per vehicle, 4 vehicles ÷ 1", per_vehicle(4), "—", None, "{:.2f}"),
+    ("fleet: tick per vehicle, 16 vehicles ÷ 1", per_vehicle(16), "—", None, "{:.2f}"),
+    ("articulated: real-time factor, arm vehicle", rtf("articulated_flight_10s/arm_record_off"), "—", None, "{:.0f}"),
+    ("articulated: arm tick ÷ rigid tick", ratio("articulated_tick/arm", "articulated_tick/rigid"), "—", None, "{:.2f}"),
+    ("articulated: momentum projection's cost (arm ÷ arm unprojected)", ratio("articulated_tick/arm", "articulated_tick/arm_unprojected") - 1, "—", None, "{:+.1%}"),
 ]
 lines = ["| figure | measured | target | met |", "|---|---:|---|---|"]
 for what, v, target, ok, f in figures:
