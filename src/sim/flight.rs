@@ -101,6 +101,30 @@ pub fn fly(
     recorders: &mut [&mut dyn Recorder],
 ) -> Result<FlightResult, TelemetryError> {
     let mut flight = Flight::new(setup).map_err(|e| TelemetryError::Other(e.to_string()))?;
+    begin_recorders(&mut flight, recorders)?;
+    let outcome = loop {
+        match flight.step(recorders) {
+            Ok(Some(outcome)) => break outcome,
+            Ok(None) => {}
+            Err(e) => {
+                abort_recorders(recorders, flight.time(), &e);
+                return Err(e);
+            }
+        }
+    };
+    // The outcome reaches each recorder once, through `finish` (the rerun recorder writes it to
+    // the event log there, with its level); it is not also sent as an event.
+    for r in recorders.iter_mut() {
+        r.finish(&outcome)?;
+    }
+    Ok(flight.into_result())
+}
+
+/// Announces every vehicle of `flight` (and its world) to each recorder, before the first tick.
+pub(super) fn begin_recorders(
+    flight: &mut Flight,
+    recorders: &mut [&mut dyn Recorder],
+) -> Result<(), TelemetryError> {
     let n = flight.setup.vehicle_count();
     let names: Vec<String> = match n {
         1 => Vec::new(),
@@ -134,27 +158,18 @@ pub fn fly(
             }
         }
     }
-    let outcome = loop {
-        match flight.step(recorders) {
-            Ok(Some(outcome)) => break outcome,
-            Ok(None) => {}
-            Err(e) => {
-                for r in recorders.iter_mut() {
-                    let _ = r.finish(&Outcome::Diverged {
-                        t: flight.time(),
-                        reason: format!("telemetry failed: {e}"),
-                    });
-                }
-                return Err(e);
-            }
-        }
-    };
-    // The outcome reaches each recorder once, through `finish` (the rerun recorder writes it to
-    // the event log there, with its level); it is not also sent as an event.
+    Ok(())
+}
+
+/// Tells each recorder the flight ended at `t` because telemetry failed with `e` (their own
+/// failures to finish are moot then).
+pub(super) fn abort_recorders(recorders: &mut [&mut dyn Recorder], t: f64, e: &TelemetryError) {
     for r in recorders.iter_mut() {
-        r.finish(&outcome)?;
+        let _ = r.finish(&Outcome::Diverged {
+            t,
+            reason: format!("telemetry failed: {e}"),
+        });
     }
-    Ok(flight.into_result())
 }
 
 fn sample_reference_path(trajectory: &dyn Trajectory, duration_s: f64) -> Vec<Vector3<f64>> {
@@ -222,6 +237,42 @@ impl Flight {
             self.k += 1;
         }
         Ok(self.outcome.clone())
+    }
+
+    /// [`Flight::step`] up to the physics step (`sim::fly_batch` steps the world itself):
+    /// `Some` when the flight has ended, before or at this tick.
+    pub(super) fn before_physics(
+        &mut self,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<Option<Outcome>, TelemetryError> {
+        if self.outcome.is_none() {
+            self.outcome = self
+                .tick
+                .before_physics(self.k, &mut self.setup, recorders)?;
+            if self.outcome.is_some() {
+                self.k += 1;
+            }
+        }
+        Ok(self.outcome.clone())
+    }
+
+    /// The vehicles' motors and wrenches into the world, for the step after
+    /// [`Flight::before_physics`].
+    pub(super) fn apply_wrenches(&mut self) -> Result<(), PlantError> {
+        self.tick.apply_wrenches(&mut self.setup)
+    }
+
+    /// The rest of the tick once the world has stepped (`stepped`: how that went for this
+    /// flight's vehicle): `Some` when the flight ends at it.
+    pub(super) fn after_physics(&mut self, stepped: Result<(), PlantError>) -> Option<Outcome> {
+        self.outcome = self.tick.after_physics(stepped, &self.setup);
+        self.k += 1;
+        self.outcome.clone()
+    }
+
+    /// The world this flight steps, as the box `fly_batch` swaps with a shared one.
+    pub(super) fn world_box(&mut self) -> &mut Box<World> {
+        &mut self.tick.world
     }
 
     /// Simulated time of the state the last tick read, s.
@@ -335,7 +386,8 @@ fn fleet_outcome(crafts: &[Craft]) -> Outcome {
 
 /// The flight's running state between ticks: the world, and one [`Craft`] per vehicle.
 struct Tick {
-    world: World,
+    /// Boxed so that `fly_batch` can lend the flight a shared world by swapping two pointers.
+    world: Box<World>,
     world_stats: WorldStats,
     pending_releases: Vec<Release>,
     body_buffer: Vec<BodyState>,
@@ -373,7 +425,7 @@ impl Tick {
         };
         let mut in_world = vec![(&setup.plant_airframe, &setup.initial)];
         in_world.extend(setup.fleet.iter().map(|f| (&f.plant_airframe, &f.initial)));
-        let world = World::new(&params, &in_world, &setup.world);
+        let world = Box::new(World::new(&params, &in_world, &setup.world));
         let n_vehicles = setup.vehicle_count();
         let (gravity, rates, seed) = (setup.gravity, setup.rates, setup.seed);
         let mut crafts = Vec::with_capacity(n_vehicles);
@@ -459,6 +511,21 @@ impl Tick {
         setup: &mut FlightSetup,
         recorders: &mut [&mut dyn Recorder],
     ) -> Result<Option<Outcome>, TelemetryError> {
+        if let Some(outcome) = self.before_physics(k, setup, recorders)? {
+            return Ok(Some(outcome));
+        }
+        let stepped = self.apply_wrenches(setup).and_then(|()| self.world.step());
+        Ok(self.after_physics(stepped, setup))
+    }
+
+    /// Tick `k` up to the physics step: every vehicle's truth, checks, faults, sensors,
+    /// control and log. `Some` when the flight ends here (every vehicle has ended).
+    fn before_physics(
+        &mut self,
+        k: u64,
+        setup: &mut FlightSetup,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<Option<Outcome>, TelemetryError> {
         // Times are k·dt, not a running sum, so logs line up exactly with the schedule.
         self.t = k as f64 * self.dt;
         // A fleet's contacts (vehicle–vehicle) are summarised like a world's, with or without
@@ -500,7 +567,17 @@ impl Tick {
         if self.crafts.iter().all(|c| c.outcome.is_some()) {
             return Ok(Some(fleet_outcome(&self.crafts)));
         }
-        if let Err(e) = self.physics_step(setup) {
+        Ok(None)
+    }
+
+    /// The tick after the world has stepped (or failed to): a failure ends every vehicle's
+    /// flight as diverged; otherwise the joints are watched and the steps counted.
+    fn after_physics(
+        &mut self,
+        stepped: Result<(), PlantError>,
+        setup: &FlightSetup,
+    ) -> Option<Outcome> {
+        if let Err(e) = stepped {
             let reason = match e {
                 PlantError::BodyDiverged { index } => format!(
                     "body `{}` became non-finite",
@@ -516,12 +593,15 @@ impl Tick {
             for c in self.crafts.iter_mut().filter(|c| c.outcome.is_none()) {
                 c.outcome = Some(outcome.clone());
             }
-            return Ok(Some(outcome));
+            return Some(outcome);
+        }
+        if self.world.is_articulated(0) {
+            self.joints.observe(&self.world);
         }
         for c in &mut self.crafts {
             c.stats.steps += 1;
         }
-        Ok(None)
+        None
     }
 
     /// Vehicle `v`'s part of tick `k`, in the one vehicle's order: truth, checks, faults,
@@ -839,10 +919,10 @@ impl Tick {
         None
     }
 
-    /// Every vehicle's motors and wrench into the world, then the one rapier step. A vehicle
-    /// whose flight has ended is no longer commanded: its rotors spin down (wanted speed 0) and
-    /// its body keeps its drag; the others fly on.
-    fn physics_step(&mut self, setup: &mut FlightSetup) -> Result<(), PlantError> {
+    /// Every vehicle's motors and wrench into the world, for the one rapier step after it. A
+    /// vehicle whose flight has ended is no longer commanded: its rotors spin down (wanted speed
+    /// 0) and its body keeps its drag; the others fly on.
+    fn apply_wrenches(&mut self, setup: &mut FlightSetup) -> Result<(), PlantError> {
         let t = self.t;
         for v in 0..self.crafts.len() {
             let craft = &mut self.crafts[v];
@@ -906,10 +986,6 @@ impl Tick {
                 )
             });
             self.world.set_vehicle_wrench(v, &force_w, &torque_b)?;
-        }
-        self.world.step()?;
-        if self.world.is_articulated(0) {
-            self.joints.observe(&self.world);
         }
         Ok(())
     }

@@ -542,6 +542,34 @@ impl World {
     /// Advances the world by one timestep: kinematic obstacles to their pose at the step's end,
     /// one rapier step, the contacts that started in it, then checks on every dynamic body.
     pub fn step(&mut self) -> Result<(), PlantError> {
+        self.advance();
+        let quarantined = self.physics.quarantine().bodies();
+        if self
+            .vehicles
+            .iter()
+            .any(|v| quarantined.contains(&v.handle))
+        {
+            return Err(PlantError::Quarantined);
+        }
+        for v in &self.vehicles {
+            let links = v.articulated.as_ref().map_or(&[][..], |a| &a.bodies[..]);
+            if !finite(&self.physics.bodies[v.handle])
+                || links.iter().any(|h| !finite(&self.physics.bodies[*h]))
+            {
+                return Err(PlantError::NonFiniteState);
+            }
+        }
+        for (i, b) in self.bodies.iter().enumerate() {
+            if quarantined.contains(&b.handle) || !finite(&self.physics.bodies[b.handle]) {
+                return Err(PlantError::BodyDiverged { index: i });
+            }
+        }
+        Ok(())
+    }
+
+    /// [`World::step`] without its checks: for a world of independent rigid vehicles whose
+    /// flights are judged one by one ([`World::vehicle_fault`]), as `sim::fly_batch` does.
+    pub fn advance(&mut self) {
         let t_next = (self.steps + 1) as f64 * self.dt();
         for o in &self.obstacles {
             if let Some(motion) = &o.motion {
@@ -588,28 +616,32 @@ impl World {
         }
         self.t += self.dt();
         self.steps += 1;
-        let quarantined = self.physics.quarantine().bodies();
-        if self
-            .vehicles
-            .iter()
-            .any(|v| quarantined.contains(&v.handle))
-        {
-            return Err(PlantError::Quarantined);
+    }
+
+    /// What [`World::step`] would report about rigid vehicle `v` after the last step:
+    /// quarantined by rapier, or a non-finite state.
+    pub fn vehicle_fault(&self, v: usize) -> Option<PlantError> {
+        let handle = self.vehicles[v].handle;
+        if self.physics.quarantine().bodies().contains(&handle) {
+            Some(PlantError::Quarantined)
+        } else if !finite(&self.physics.bodies[handle]) {
+            Some(PlantError::NonFiniteState)
+        } else {
+            None
         }
-        for v in &self.vehicles {
-            let links = v.articulated.as_ref().map_or(&[][..], |a| &a.bodies[..]);
-            if !finite(&self.physics.bodies[v.handle])
-                || links.iter().any(|h| !finite(&self.physics.bodies[*h]))
-            {
-                return Err(PlantError::NonFiniteState);
-            }
-        }
-        for (i, b) in self.bodies.iter().enumerate() {
-            if quarantined.contains(&b.handle) || !finite(&self.physics.bodies[b.handle]) {
-                return Err(PlantError::BodyDiverged { index: i });
-            }
-        }
-        Ok(())
+    }
+
+    /// Takes vehicle `v`'s body out of the simulation (rapier no longer moves it): its flight
+    /// has ended while others in the same world fly on.
+    pub fn retire_vehicle(&mut self, v: usize) {
+        self.physics.bodies[self.vehicles[v].handle].set_enabled(false);
+    }
+
+    /// Exchanges the indices of vehicles `a` and `b`: what was vehicle `a` is `b` afterwards.
+    /// rapier's bodies do not move; `sim::fly_batch` lends a flight the world with its own
+    /// body as vehicle 0.
+    pub fn swap_vehicles(&mut self, a: usize, b: usize) {
+        self.vehicles.swap(a, b);
     }
 
     fn p_obstacle(&self, p0: Vector3<f64>, motion: &MotionSpec, t: f64) -> Vector3<f64> {
