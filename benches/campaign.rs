@@ -4,6 +4,9 @@
 //!
 //! Each flight writes its `summary.json` into a temporary directory (no CSV, no rerun), as a
 //! campaign's flights do; the in-memory log and the metrics are part of every run.
+//!
+//! Then the campaign's own path on one thread: flights of the standard mismatch campaign each
+//! flown alone against eight at a time side by side in one rapier world.
 
 mod common;
 
@@ -51,6 +54,39 @@ fn campaign(c: &mut Criterion) {
             })
         });
     }
+    g.finish();
+
+    // The campaign's own path, one thread: 40 flights of the standard mismatch campaign, each
+    // flown alone (`Campaign::fly`) or eight side by side in one world (`Campaign::fly_batch`,
+    // what `quadlab campaign` does); the same records either way.
+    let mismatch = quadlab::campaign::load_campaign(
+        &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios/campaigns/standard_mismatch_fuzzy_integral.toml"),
+    )
+    .expect("the campaign loads");
+    let indices: Vec<u64> = (0..40).collect();
+    let mut g = c.benchmark_group("campaign_mismatch_40");
+    g.sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(20));
+    g.bench_function("alone", |b| {
+        b.iter(|| {
+            indices
+                .iter()
+                .map(|&i| mismatch.fly(i).expect("flies").passed as u64)
+                .sum::<u64>()
+        })
+    });
+    g.bench_function("side_by_side", |b| {
+        b.iter(|| {
+            indices
+                .chunks(quadlab::campaign::SIDE_BY_SIDE)
+                .flat_map(|chunk| mismatch.fly_batch(chunk))
+                .map(|r| r.expect("flies").passed as u64)
+                .sum::<u64>()
+        })
+    });
     g.finish();
 }
 

@@ -211,6 +211,38 @@ impl Campaign {
         Ok(self.record(index, params, &result, &metrics))
     }
 
+    /// [`Campaign::fly`] for the flights `indices`, side by side in one rapier world where
+    /// they can share one (`runner::fly_batch_in_memory`): each record is the one
+    /// [`Campaign::fly`] writes. One result per index, in order; a fleet flies alone.
+    pub fn fly_batch(&self, indices: &[u64]) -> Vec<Result<FlightRecord, CampaignError>> {
+        let drawn: Vec<_> = indices.iter().map(|&i| (i, self.scenario(i))).collect();
+        let single: Vec<(&Scenario, u64)> = drawn
+            .iter()
+            .filter_map(|(i, d)| match d {
+                Ok((s, _)) if s.vehicles.len() <= 1 => Some((s, self.flight_seed(*i))),
+                _ => None,
+            })
+            .collect();
+        let mut flown = crate::runner::fly_batch_in_memory(&single).into_iter();
+        drawn
+            .into_iter()
+            .map(|(index, d)| {
+                let (scenario, params) = d?;
+                if scenario.vehicles.len() > 1 {
+                    return self.fly_fleet(index, params, &scenario, None);
+                }
+                let (result, metrics) = flown
+                    .next()
+                    .expect("one per single-vehicle flight")
+                    .map_err(|e| CampaignError::Run {
+                        index,
+                        message: e.to_string(),
+                    })?;
+                Ok(self.record(index, params, &result, &metrics))
+            })
+            .collect()
+    }
+
     /// A fleet's flight: every vehicle judged on its own criteria (the campaign's), then the
     /// fleet's separation and payload bounds, as `quadlab run` judges a fleet; the flight
     /// passes when all of them hold. `metrics` keeps vehicle 0's numbers.

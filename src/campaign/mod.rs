@@ -31,7 +31,8 @@ pub use plots::{BY_FACTOR_FILE, HISTOGRAMS_FILE};
 pub use record::{FlightRecord, VehicleRecord};
 pub use results::{read_results, write_results, ResultsRead, ResultsWriter, RESULTS_FILE};
 pub use run::{
-    run_campaign, write_report, write_summary, CampaignOptions, CampaignRun, SUMMARY_FILE,
+    run_campaign, write_report, write_summary, CampaignOptions, CampaignRun, SIDE_BY_SIDE,
+    SUMMARY_FILE,
 };
 pub use sample::{draw, FlightParams};
 pub use scheduler::{shard_from_env, ScheduledShard, Scheduler, SHARD_COUNT_VAR};

@@ -58,6 +58,12 @@ pub struct CampaignRun {
     pub summary: CampaignSummary,
 }
 
+/// Flights a worker flies side by side in one rapier world (`Campaign::fly_batch`): rapier's
+/// step costs ≈ 15 k instructions whatever the world holds plus ≈ 4 k per free vehicle, so 8
+/// flights share the fixed part (BENCHMARKS.md, "Campaign flights side by side"). The results
+/// are the same for any number; a larger one only delays the first results and the progress.
+pub const SIDE_BY_SIDE: usize = 8;
+
 /// Runs `campaign` as `opts` say.
 pub fn run_campaign(
     campaign: &Campaign,
@@ -102,12 +108,16 @@ pub fn run_campaign(
     let progress = Progress::new(opts.progress, todo.len());
     let started = Instant::now();
     pool.install(|| {
-        todo.par_iter().with_max_len(1).try_for_each(|&i| {
-            let record = campaign.fly(i)?;
-            writer.append(&record)?;
-            progress.tick(record.passed);
-            Ok::<(), CampaignError>(())
-        })
+        todo.par_chunks(SIDE_BY_SIDE)
+            .with_max_len(1)
+            .try_for_each(|chunk| {
+                for record in campaign.fly_batch(chunk) {
+                    let record = record?;
+                    writer.append(&record)?;
+                    progress.tick(record.passed);
+                }
+                Ok::<(), CampaignError>(())
+            })
     })?;
     progress.finish();
     let wall_time_s = started.elapsed().as_secs_f64();

@@ -119,6 +119,50 @@ pub fn fly_in_memory_with(
     Ok((result, metrics, log))
 }
 
+/// [`fly_in_memory`] for many flights at once, `flights[i]` a scenario and its seed: those
+/// that can share a rapier world fly side by side in one (`sim::fly_batch`; each result is the
+/// one it has alone), the rest alone. One result per flight, in order.
+pub fn fly_batch_in_memory(
+    flights: &[(&Scenario, u64)],
+) -> Vec<Result<(FlightResult, FlightMetrics), RunError>> {
+    let mut setups = Vec::with_capacity(flights.len());
+    let mut unbuilt = Vec::with_capacity(flights.len());
+    for (scenario, seed) in flights {
+        match scenario.flight(*seed) {
+            Ok(setup) => {
+                setups.push(setup);
+                unbuilt.push(None);
+            }
+            Err(e) => unbuilt.push(Some(RunError::Internal(e))),
+        }
+    }
+    let mut memories: Vec<MemoryRecorder> = setups.iter().map(|_| MemoryRecorder::new()).collect();
+    let mut flown = {
+        let mut recorders: Vec<&mut dyn crate::telemetry::Recorder> = memories
+            .iter_mut()
+            .map(|m| m as &mut dyn crate::telemetry::Recorder)
+            .collect();
+        crate::sim::fly_batch(setups, &mut recorders)
+    }
+    .into_iter()
+    .zip(memories);
+    flights
+        .iter()
+        .zip(unbuilt)
+        .map(|((scenario, _), unbuilt)| {
+            if let Some(e) = unbuilt {
+                return Err(e);
+            }
+            let (result, memory) = flown.next().expect("one per built flight");
+            let result = result?;
+            let log = memory.into_log();
+            let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario))
+                .map_err(|e| RunError::Internal(e.to_string()))?;
+            Ok((result, metrics))
+        })
+        .collect()
+}
+
 /// A fleet's flight in memory (the campaign path for a fleet): every vehicle logged apart and
 /// measured with its own metric options, by index; `controller`, if given, flies vehicle 0.
 pub fn fly_fleet_in_memory(
