@@ -61,7 +61,8 @@ pub struct CampaignRun {
 /// Flights a worker flies side by side in one rapier world (`Campaign::fly_batch`): rapier's
 /// step costs ≈ 15 k instructions whatever the world holds plus ≈ 4 k per free vehicle, so 8
 /// flights share the fixed part (BENCHMARKS.md, "Campaign flights side by side"). The results
-/// are the same for any number; a larger one only delays the first results and the progress.
+/// are the same for any number; a larger one only delays the first results and the progress,
+/// and leaves workers idle when a campaign has few flights.
 pub const SIDE_BY_SIDE: usize = 8;
 
 /// Runs `campaign` as `opts` say.
@@ -107,8 +108,12 @@ pub fn run_campaign(
         .map_err(|e| CampaignError::Usage(format!("--jobs {}: {e}", opts.jobs)))?;
     let progress = Progress::new(opts.progress, todo.len());
     let started = Instant::now();
+    // Fewer side by side when there are too few flights to keep every worker busy otherwise.
+    let side_by_side = SIDE_BY_SIDE
+        .min(todo.len().div_ceil(pool.current_num_threads()))
+        .max(1);
     pool.install(|| {
-        todo.par_chunks(SIDE_BY_SIDE)
+        todo.par_chunks(side_by_side)
             .with_max_len(1)
             .try_for_each(|chunk| {
                 for record in campaign.fly_batch(chunk) {
