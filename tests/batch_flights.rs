@@ -1,7 +1,7 @@
 //! Flights flown side by side in one rapier world (`sim::fly_batch`, how campaigns fly) are
 //! bit for bit the flights flown alone: results and every logged record, including a flight
-//! that ends early (its body leaves the world while the others fly on) and one that cannot
-//! share a world (it has a ground) and is flown alone among them.
+//! that ends early (its body leaves the world while the others fly on), one whose sensors turn
+//! to NaN, and one that cannot share a world (it has a ground) and is flown alone among them.
 
 mod common;
 
@@ -12,7 +12,7 @@ use quadlab::telemetry::{MemoryRecorder, Recorder};
 
 /// Six flights of the standard mismatch campaign (2 s each: different airframes, motors,
 /// gusts, sensor noise), a 1 s one, a rotor that loses all its thrust at 0.3 s and leaves a
-/// 1.5 m envelope, and a take-off from a ground.
+/// 1.5 m envelope, sensors that report NaN from 0.5 s, and a take-off from a ground.
 fn setups() -> Vec<FlightSetup> {
     let root = common::root();
     let campaign =
@@ -42,6 +42,16 @@ fn setups() -> Vec<FlightSetup> {
                 "duration_s=2.0",
                 "physics.envelope_radius_m=1.5",
                 "fault=[{ at_s = 0.3, kind = \"rotor_thrust_loss\", rotor = 1, fraction = 1.0 }]",
+            ],
+        ),
+    );
+    setups.insert(
+        6,
+        scenario(
+            "paper_step_fuzzy.toml",
+            &[
+                "duration_s=2.0",
+                "fault=[{ at_s = 0.5, kind = \"sensor_nan\" }]",
             ],
         ),
     );
@@ -92,6 +102,10 @@ fn flights_flown_side_by_side_are_the_flights_flown_alone() {
     assert!(
         alone[4].contains("LeftEnvelope"),
         "the rotor-loss flight leaves its envelope early"
+    );
+    assert!(
+        alone[6].contains("Diverged { t: 0.5"),
+        "NaN from the sensors ends that flight at the fault"
     );
     for (i, (a, t)) in alone.iter().zip(&together).enumerate() {
         println!("flight {i}: {} characters of result and log", a.len());
