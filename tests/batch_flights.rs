@@ -1,7 +1,8 @@
 //! Flights flown side by side in one rapier world (`sim::fly_batch`, how campaigns fly) are
 //! bit for bit the flights flown alone: results and every logged record, including a flight
 //! that ends early (its body leaves the world while the others fly on), one whose sensors turn
-//! to NaN, and one that cannot share a world (it has a ground) and is flown alone among them.
+//! to NaN, and flights that cannot share a world (a ground, a fleet, an articulated airframe, a
+//! payload on a rope), flown alone among them.
 
 mod common;
 
@@ -12,7 +13,8 @@ use quadlab::telemetry::{MemoryRecorder, Recorder};
 
 /// Six flights of the standard mismatch campaign (2 s each: different airframes, motors,
 /// gusts, sensor noise), a 1 s one, a rotor that loses all its thrust at 0.3 s and leaves a
-/// 1.5 m envelope, sensors that report NaN from 0.5 s, and a take-off from a ground.
+/// 1.5 m envelope, sensors that report NaN from 0.5 s; then a take-off from a ground, a
+/// formation, the arm vehicle and a rope payload, which fly alone.
 fn setups() -> Vec<FlightSetup> {
     let root = common::root();
     let campaign =
@@ -56,6 +58,9 @@ fn setups() -> Vec<FlightSetup> {
         ),
     );
     setups.push(scenario("takeoff_landing_fuzzy.toml", &["duration_s=1.0"]));
+    setups.push(scenario("formation_fuzzy.toml", &["duration_s=0.5"]));
+    setups.push(scenario("arm_reach_fuzzy.toml", &["duration_s=0.5"]));
+    setups.push(scenario("payload_hover_fuzzy.toml", &["duration_s=0.5"]));
     setups
 }
 

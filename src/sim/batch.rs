@@ -16,9 +16,11 @@
 //! logs). A flight that ends is taken out of the world ([`World::retire_vehicle`]); the others
 //! fly on.
 //!
-//! Only flights that could not interact with anything are batched: one rigid vehicle, no
-//! ground, no bodies, joints or obstacles, no downwash. Anything else is flown alone, as
-//! [`fly`] flies it.
+//! Only flights that could not interact with anything are batched: one vehicle, no ground, no
+//! bodies, joints or obstacles, no downwash. The vehicle must be rigid, too: an articulated
+//! one's links are checked by [`World::step`], which the shared world does not run (it judges
+//! each root body with [`World::vehicle_fault`]). Anything else is flown alone, as [`fly`]
+//! flies it.
 
 use super::flight::{abort_recorders, begin_recorders, fly, Flight, FlightResult};
 use super::setup::{FlightSetup, GroundPolicy};
