@@ -65,6 +65,27 @@ pub struct CampaignRun {
 /// and leaves workers idle when a campaign has few flights.
 pub const SIDE_BY_SIDE: usize = 8;
 
+/// Logged records a worker holds in memory at once, at most: flights side by side each keep
+/// their whole log until they end (a `StepRecord` is 1584 bytes), so long, finely logged
+/// flights fly fewer side by side (≈ 80 MB a worker; a 10 s flight logged at 100 Hz has 1001
+/// records, a 60 s one at 1 kHz 60 001 and flies alone).
+const SIDE_BY_SIDE_RECORDS: f64 = 50_000.0;
+
+/// How many flights each worker flies side by side: [`SIDE_BY_SIDE`], fewer when the flights'
+/// logs are long ([`SIDE_BY_SIDE_RECORDS`], judged on the first flight's scenario) or when
+/// there are too few flights to keep every worker busy otherwise.
+fn side_by_side(campaign: &Campaign, todo: &[u64], workers: usize) -> usize {
+    let records = todo
+        .first()
+        .and_then(|&i| campaign.scenario(i).ok())
+        .map_or(1.0, |(s, _)| s.file.duration_s * s.rates.log_hz + 1.0);
+    let by_memory = (SIDE_BY_SIDE_RECORDS / records).floor() as usize;
+    SIDE_BY_SIDE
+        .min(by_memory)
+        .min(todo.len().div_ceil(workers))
+        .max(1)
+}
+
 /// Runs `campaign` as `opts` say.
 pub fn run_campaign(
     campaign: &Campaign,
@@ -108,10 +129,7 @@ pub fn run_campaign(
         .map_err(|e| CampaignError::Usage(format!("--jobs {}: {e}", opts.jobs)))?;
     let progress = Progress::new(opts.progress, todo.len());
     let started = Instant::now();
-    // Fewer side by side when there are too few flights to keep every worker busy otherwise.
-    let side_by_side = SIDE_BY_SIDE
-        .min(todo.len().div_ceil(pool.current_num_threads()))
-        .max(1);
+    let side_by_side = side_by_side(campaign, &todo, pool.current_num_threads());
     pool.install(|| {
         todo.par_chunks(side_by_side)
             .with_max_len(1)
@@ -227,5 +245,34 @@ impl Progress {
         if let Some(bar) = &self.bar {
             bar.finish_and_clear();
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::campaign::load_campaign;
+
+    fn standard(overrides: &[&str]) -> Campaign {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios/campaigns/standard_mismatch_fuzzy_integral.toml");
+        let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+        load_campaign(&path)
+            .unwrap()
+            .with_overrides(&overrides)
+            .unwrap()
+    }
+
+    #[test]
+    fn workers_fly_eight_side_by_side_unless_the_logs_are_long_or_the_flights_few() {
+        let todo: Vec<u64> = (0..1000).collect();
+        let c = standard(&[]);
+        assert_eq!(side_by_side(&c, &todo, 2), 8, "10 s at 100 Hz");
+        assert_eq!(side_by_side(&c, &todo[..10], 2), 5, "10 flights, 2 workers");
+        assert_eq!(side_by_side(&c, &todo[..1], 2), 1);
+        let fine = standard(&["duration_s=10.0", "rates.log_hz=1000.0"]);
+        assert_eq!(side_by_side(&fine, &todo, 2), 4, "10 001 records a flight");
+        let long = standard(&["duration_s=60.0", "rates.log_hz=1000.0"]);
+        assert_eq!(side_by_side(&long, &todo, 2), 1, "60 001 records a flight");
     }
 }
