@@ -215,3 +215,48 @@ fn lend<R>(
     world.swap_vehicles(0, slot);
     r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup(name: &str, overrides: &[&str]) -> FlightSetup {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name);
+        let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+        crate::scenario::load_scenario(&path, &overrides)
+            .unwrap()
+            .flight(1)
+            .unwrap()
+    }
+
+    #[test]
+    fn only_flights_that_cannot_interact_share_a_world() {
+        let free = BatchKey::of(&setup("paper_step_fuzzy.toml", &[])).expect("a free flight");
+        assert_eq!(free.params.dt, 1e-3);
+        assert!(!free.params.ground);
+        assert_eq!(
+            BatchKey::of(&setup("paper_helix_bsmc.toml", &[])),
+            Some(free.clone()),
+            "another controller and reference, the same world"
+        );
+        for (name, why) in [
+            ("takeoff_landing_fuzzy.toml", "a ground"),
+            ("payload_hover_fuzzy.toml", "a payload on a rope"),
+            ("formation_fuzzy.toml", "a fleet"),
+            ("arm_reach_fuzzy.toml", "an articulated airframe"),
+            ("obstacle_course_fuzzy.toml", "obstacles"),
+        ] {
+            assert_eq!(BatchKey::of(&setup(name, &[])), None, "{name}: {why}");
+        }
+        let finer = BatchKey::of(&setup("paper_step_fuzzy.toml", &["physics.rate_hz=2000.0"]));
+        assert_ne!(
+            finer,
+            Some(free.clone()),
+            "another physics rate is another world"
+        );
+        let lighter = BatchKey::of(&setup("paper_step_fuzzy.toml", &["physics.gravity=1.62"]));
+        assert_ne!(lighter, Some(free), "so is another gravity");
+    }
+}

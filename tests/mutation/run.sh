@@ -77,9 +77,15 @@ sim)
         --test fleet --test fly_announcements --test multibody_physics --test downwash
         --test body_sensors --test joint_sensors --test wall_crash)
     ;;
+batch)
+    # Flights side by side in one world, and the idle constraint passes: both must leave every
+    # flight bit for bit its flight alone.
+    FILES=(src/sim/batch.rs src/world/solver_passes.rs)
+    TESTS=(--lib --test batch_flights)
+    ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
-        "(wind sensors metrics reference actuation plant control sim)" >&2
+        "(wind sensors metrics reference actuation plant control sim batch)" >&2
     exit 2
     ;;
 esac
