@@ -112,6 +112,7 @@ fn flights_flown_side_by_side_are_the_flights_flown_alone() {
         alone[6].contains("Diverged { t: 0.5"),
         "NaN from the sensors ends that flight at the fault"
     );
+    assert_eq!(together.len(), alone.len(), "one result per flight");
     for (i, (a, t)) in alone.iter().zip(&together).enumerate() {
         println!("flight {i}: {} characters of result and log", a.len());
         assert!(a == t, "flight {i} differs side by side");
