@@ -8,7 +8,7 @@
 #   tests/mutation/run.sh sensors --list                    # what would be tried, no build
 #   tests/mutation/run.sh sensors --iterate                 # only what was missed last time
 #
-# MODULE is one of: wind sensors metrics reference actuation plant control sim.
+# MODULE is one of: wind sensors metrics reference actuation plant control sim batch.
 # Each module is tested by the lib's unit tests plus the few integration test binaries that
 # exercise it (TESTS below); building every test binary for every mutant would cost more than the
 # run. `--no-fail-fast` runs every binary, so each mutant's log names all the tests that caught it.
