@@ -551,13 +551,8 @@ impl World {
         {
             return Err(PlantError::Quarantined);
         }
-        for v in &self.vehicles {
-            let links = v.articulated.as_ref().map_or(&[][..], |a| &a.bodies[..]);
-            if !finite(&self.physics.bodies[v.handle])
-                || links.iter().any(|h| !finite(&self.physics.bodies[*h]))
-            {
-                return Err(PlantError::NonFiniteState);
-            }
+        if !self.vehicles.iter().all(|v| self.vehicle_finite(v)) {
+            return Err(PlantError::NonFiniteState);
         }
         for (i, b) in self.bodies.iter().enumerate() {
             if quarantined.contains(&b.handle) || !finite(&self.physics.bodies[b.handle]) {
@@ -618,17 +613,25 @@ impl World {
         self.steps += 1;
     }
 
-    /// What [`World::step`] would report about rigid vehicle `v` after the last step:
-    /// quarantined by rapier, or a non-finite state.
+    /// What [`World::step`] would report about vehicle `v` after the last step: quarantined by
+    /// rapier, or a non-finite state of its body or links.
     pub fn vehicle_fault(&self, v: usize) -> Option<PlantError> {
-        let handle = self.vehicles[v].handle;
-        if self.physics.quarantine().bodies().contains(&handle) {
+        let vehicle = &self.vehicles[v];
+        if self.physics.quarantine().bodies().contains(&vehicle.handle) {
             Some(PlantError::Quarantined)
-        } else if !finite(&self.physics.bodies[handle]) {
+        } else if !self.vehicle_finite(vehicle) {
             Some(PlantError::NonFiniteState)
         } else {
             None
         }
+    }
+
+    /// Whether a vehicle's body and its links all have a finite state.
+    fn vehicle_finite(&self, v: &VehicleBody) -> bool {
+        let links = v.articulated.as_ref().map_or(&[][..], |a| &a.bodies[..]);
+        std::iter::once(&v.handle)
+            .chain(links)
+            .all(|h| finite(&self.physics.bodies[*h]))
     }
 
     /// Takes vehicle `v`'s body out of the simulation (rapier no longer moves it): its flight
