@@ -18,9 +18,8 @@
 //!
 //! Only flights that could not interact with anything are batched: one vehicle, no ground, no
 //! bodies, joints or obstacles, no downwash. The vehicle must be rigid, too: an articulated
-//! one's links are checked by [`World::step`], which the shared world does not run (it judges
-//! each root body with [`World::vehicle_fault`]). Anything else is flown alone, as [`fly`]
-//! flies it.
+//! one's joints would keep rapier's constraint passes on for every flight of the world
+//! (`world/solver_passes.rs`). Anything else is flown alone, as [`fly`] flies it.
 
 use super::flight::{abort_recorders, begin_recorders, fly, Flight, FlightResult};
 use super::setup::{FlightSetup, GroundPolicy};
@@ -40,13 +39,14 @@ pub fn fly_batch(
     recorders: &mut [&mut dyn Recorder],
 ) -> Vec<Result<FlightResult, TelemetryError>> {
     assert_eq!(setups.len(), recorders.len(), "one recorder per flight");
-    let shared_key = setups.iter().find_map(BatchKey::of);
+    let keys: Vec<Option<BatchKey>> = setups.iter().map(BatchKey::of).collect();
+    let shared_key = keys.iter().flatten().next().cloned();
     let mut results: Vec<Option<Result<FlightResult, TelemetryError>>> =
         setups.iter().map(|_| None).collect();
     let mut members = Vec::new();
-    for (i, setup) in setups.into_iter().enumerate() {
+    for ((i, setup), key) in setups.into_iter().enumerate().zip(keys) {
         let recorder = std::slice::from_mut(&mut recorders[i]);
-        if shared_key.is_none() || BatchKey::of(&setup) != shared_key {
+        if key.is_none() || key != shared_key {
             results[i] = Some(fly(setup, recorder));
             continue;
         }
