@@ -114,9 +114,14 @@ pub fn fly_in_memory_with(
     let mut memory = MemoryRecorder::new();
     let result = fly(setup, &mut [&mut memory])?;
     let log = memory.into_log();
-    let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario))
-        .map_err(|e| RunError::Internal(e.to_string()))?;
+    let metrics = measure(scenario, &log)?;
     Ok((result, metrics, log))
+}
+
+/// The metrics of `scenario`'s flight as `log` holds it.
+fn measure(scenario: &Scenario, log: &FlightLog) -> Result<FlightMetrics, RunError> {
+    FlightMetrics::from_log(log, &metrics_options(scenario))
+        .map_err(|e| RunError::Internal(e.to_string()))
 }
 
 /// [`fly_in_memory`] for many flights at once, `flights[i]` a scenario and its seed: those
@@ -155,10 +160,7 @@ pub fn fly_batch_in_memory(
             }
             let (result, memory) = flown.next().expect("one per built flight");
             let result = result?;
-            let log = memory.into_log();
-            let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario))
-                .map_err(|e| RunError::Internal(e.to_string()))?;
-            Ok((result, metrics))
+            Ok((result, measure(scenario, &memory.into_log())?))
         })
         .collect()
 }
@@ -277,8 +279,7 @@ pub fn run_scenario_with(
     let wall_time_s = started.elapsed().as_secs_f64();
     drop(recorders);
     let log = memory.into_log();
-    let metrics = FlightMetrics::from_log(&log, &metrics_options(scenario))
-        .map_err(|e| RunError::Internal(e.to_string()))?;
+    let metrics = measure(scenario, &log)?;
     let fleet_summary = fleet
         .then(|| {
             let mut all = vec![metrics.clone()];
