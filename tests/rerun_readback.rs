@@ -88,7 +88,7 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
 
     let venv = python_venv();
 
-    let mut entities = paths::scalar_series(airframe.rotors.len());
+    let mut entities = paths::scalar_series();
     entities.extend(
         [
             paths::QUAD,
@@ -200,7 +200,7 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let mut entities = paths::scalar_series(4);
+    let mut entities = paths::scalar_series();
     entities.extend(
         [
             paths::QUAD,
@@ -258,7 +258,7 @@ fn a_third_party_airframe_records_its_visual_mesh_as_an_asset() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let mut entities = paths::scalar_series(4);
+    let mut entities = paths::scalar_series();
     entities.extend([paths::quad_mesh(1), paths::QUAD.to_string()]);
     let venv = python_venv();
     read_back(
@@ -301,7 +301,7 @@ fn an_articulated_airframe_records_every_link_with_its_own_transform() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let mut entities = paths::scalar_series(4);
+    let mut entities = paths::scalar_series();
     // The shoulder's encoder (set above) is plotted beside its truth, one row per record.
     entities.extend([
         paths::QUAD.to_string(),
@@ -372,7 +372,7 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
             _ => (paths::vehicle_root(name), paths::vehicle_plots(name)),
         };
         entities.extend(
-            paths::scalar_series(4)
+            paths::scalar_series()
                 .iter()
                 .map(|p| paths::plots_at(&plots, p)),
         );

@@ -234,89 +234,71 @@ pub fn trail_segment(k: usize) -> String {
 pub const AXES: [&str; 3] = ["x", "y", "z"];
 /// Angle names, in `euler` order `[φ, θ, ψ]`.
 pub const ANGLES: [&str; 3] = ["phi", "theta", "psi"];
-/// Sliding surface names, in `ControlDiagnostics::surfaces` order.
-pub const SURFACES: [&str; 6] = ["s_phi", "s_theta", "s_psi", "s_x", "s_y", "s_z"];
 
-/// True position along `axis` (`"x"`, `"y"` or `"z"`), m.
+// The plotted series. Each is one entity holding several lines as instances of one `Scalars`
+// (its `SeriesLines` names them in the legend, in instance order): one entity per plot
+// instead of one per line makes a recording a third smaller and cheaper to write, since rerun
+// pays mostly per entity and chunk, not per value (BENCHMARKS.md, 2026-12-25).
+
+/// Position along `axis` (`"x"`, `"y"` or `"z"`), m: instances true, reference, sensed (what
+/// the controller saw).
 pub fn position(axis: &str) -> String {
     format!("{PLOTS_POSITION}/{axis}")
 }
 
-/// Reference position along `axis`, m.
-pub fn position_ref(axis: &str) -> String {
-    format!("{PLOTS_POSITION}/{axis}_ref")
-}
-
-/// Sensed position along `axis` (what the controller saw), m.
-pub fn position_sensed(axis: &str) -> String {
-    format!("{PLOTS_POSITION}/{axis}_sensed")
-}
-
-/// True angle (`"phi"`, `"theta"` or `"psi"`), rad.
+/// Angle `name` (`"phi"`, `"theta"` or `"psi"`), rad: instances true, wanted (`φ_d`, `θ_d`
+/// from the position loop, `ψ_ref` the reference yaw), sensed.
 pub fn angle(name: &str) -> String {
     format!("{PLOTS_ANGLES}/{name}")
 }
 
-/// Wanted angle: `phi_d`, `theta_d` (from the position loop) or `psi_ref` (the reference yaw).
-pub fn angle_wanted(name: &str) -> String {
-    if name == "psi" {
-        format!("{PLOTS_ANGLES}/psi_ref")
-    } else {
-        format!("{PLOTS_ANGLES}/{name}_d")
-    }
-}
-
-/// Sensed angle, rad.
-pub fn angle_sensed(name: &str) -> String {
-    format!("{PLOTS_ANGLES}/{name}_sensed")
-}
-
-/// Control input `U{i}` (1-based, 1 … 4).
+/// Control input `U{i}` (1-based, 1 … 4): one instance.
 pub fn control(i: usize) -> String {
     format!("{PLOTS_CONTROL}/u{i}")
 }
 
-/// Actual speed of rotor `i` (1-based), rad/s.
-pub fn rotor_speed(i: usize) -> String {
-    format!("{PLOTS_ROTOR_SPEED}/omega_{i}")
+/// Rotor speeds, rad/s, all rotors in one entity ([`PLOTS_ROTOR_SPEED`]): instances ω1 … ωn
+/// (actual), then ω1 … ωn wanted (what the mixer asked), so rotor `i`'s actual speed is
+/// instance `i − 1`.
+pub fn rotor_speeds() -> String {
+    PLOTS_ROTOR_SPEED.to_string()
 }
 
-/// Speed the mixer asked of rotor `i` (1-based), rad/s.
-pub fn rotor_speed_wanted(i: usize) -> String {
-    format!("{PLOTS_ROTOR_SPEED}/omega_{i}_wanted")
+/// Motor voltages V1 … Vn ([`PLOTS_VOLTAGE`]), instance `i − 1` for motor `i`.
+pub fn voltages() -> String {
+    PLOTS_VOLTAGE.to_string()
 }
 
-/// Voltage of motor `i` (1-based), V.
-pub fn voltage(i: usize) -> String {
-    format!("{PLOTS_VOLTAGE}/v_{i}")
+/// The attitude sliding surfaces `s_φ, s_θ, s_ψ` (rad/s), in `ControlDiagnostics::surfaces`
+/// order.
+pub fn attitude_surfaces() -> String {
+    format!("{PLOTS_SURFACE}/attitude")
 }
 
-/// Sliding surface `name` (one of [`SURFACES`]).
-pub fn surface(name: &str) -> String {
-    format!("{PLOTS_SURFACE}/{name}")
+/// The position sliding surfaces `s_x, s_y, s_z` (m/s).
+pub fn position_surfaces() -> String {
+    format!("{PLOTS_SURFACE}/position")
 }
 
-/// Wind component along `axis`, m/s.
-pub fn wind(axis: &str) -> String {
-    format!("{PLOTS_WIND}/w{axis}")
+/// Wind at the vehicle ([`PLOTS_WIND`]): instances x, y, z, m/s.
+pub fn wind() -> String {
+    PLOTS_WIND.to_string()
 }
 
-/// Every scalar series a flight with `n_rotors` rotors logs, in a stable order. The readback
-/// test asserts each of these exists with one row per logged step.
-pub fn scalar_series(n_rotors: usize) -> Vec<String> {
-    let mut v = Vec::new();
-    for a in AXES {
-        v.extend([position(a), position_ref(a), position_sensed(a)]);
-    }
-    for a in ANGLES {
-        v.extend([angle(a), angle_wanted(a), angle_sensed(a)]);
-    }
+/// Every plotted series entity of a vehicle, in a stable order (the same for any number of
+/// rotors: the rotor entities hold one instance per rotor). The readback test asserts each
+/// of these exists with one row per logged step.
+pub fn scalar_series() -> Vec<String> {
+    let mut v: Vec<String> = AXES.iter().map(|a| position(a)).collect();
+    v.extend(ANGLES.iter().map(|a| angle(a)));
     v.extend((1..=4).map(control));
-    for i in 1..=n_rotors {
-        v.extend([rotor_speed(i), rotor_speed_wanted(i), voltage(i)]);
-    }
-    v.extend(SURFACES.iter().map(|s| surface(s)));
-    v.extend(AXES.iter().map(|a| wind(a)));
+    v.extend([
+        rotor_speeds(),
+        voltages(),
+        attitude_surfaces(),
+        position_surfaces(),
+        wind(),
+    ]);
     v
 }
 
@@ -326,15 +308,15 @@ mod tests {
 
     #[test]
     fn series_paths_are_unique_and_under_plots() {
-        let all = scalar_series(4);
+        let all = scalar_series();
         let mut sorted = all.clone();
         sorted.sort();
         sorted.dedup();
         assert_eq!(sorted.len(), all.len(), "duplicate entity path");
         assert!(all.iter().all(|p| p.starts_with("plots/")));
         assert_eq!(position("x"), "plots/position/x");
-        assert_eq!(position_ref("x"), "plots/position/x_ref");
-        assert_eq!(angle_wanted("psi"), "plots/angles/psi_ref");
+        assert_eq!(angle("psi"), "plots/angles/psi");
+        assert_eq!(rotor_speeds(), "plots/rotor_speed");
         assert_eq!(rotor_thrust(1), "world/quad/rotor_1/thrust");
     }
 

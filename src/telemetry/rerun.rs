@@ -22,12 +22,14 @@
 //!   [`paths::link_rotor`](super::paths::link_rotor), turning with the link as its thrust does).
 //! * every record: the body transform (`p_w`, `q_wb`); each rotor's thrust arrow in the body
 //!   frame (only its vector: origin and colour are static); the wind arrow at the vehicle;
-//!   the current reference point; the trail; one scalar per signal (positions vs reference
-//!   and sensed, angles vs wanted and sensed, U1…U4, rotor speeds actual/wanted, voltages,
-//!   the six sliding surfaces, wind). All of these are buffered and sent as one column chunk
-//!   per entity every [`LIVE_BATCH`] records (one simulated second at 100 Hz) while a viewer
-//!   watches, every [`FILE_BATCH`] when only files receive them, which is what
-//!   keeps a saved recording cheap; only a finished trail segment is logged when it ends.
+//!   the current reference point; the trail; the plotted signals, one entity per plot with
+//!   one `Scalars` instance per line ([`series::Series`]: each position with its reference
+//!   and sensed value, each angle with its wanted and sensed value, U1…U4, rotor speeds
+//!   actual then wanted, voltages, attitude and position sliding surfaces, wind). All of
+//!   these are buffered and sent as one column chunk per entity every [`LIVE_BATCH`] records
+//!   (one simulated second at 100 Hz) while a viewer watches, in equal parts of at most
+//!   [`FILE_BATCH`] when only files receive them ([`batch_records`]), which is what keeps a
+//!   saved recording cheap; only a finished trail segment is logged when it ends.
 //! * every world record of an articulated vehicle 0: each moving link's `Transform3D`
 //!   relative to the body (its pose in the body frame, so the hierarchy below the body
 //!   transform places it in the world), and its joint's position as a plotted series.
@@ -69,7 +71,7 @@ use ::rerun::{
     RecordingStreamBuilder, Scalars, SeriesLines, TextLog, TimeColumn, TimelineName, Transform3D,
 };
 use nalgebra::{UnitQuaternion, Vector3};
-use series::Signal;
+use series::Series;
 
 /// Application id of quadlab recordings; the viewer keys remembered layouts on it.
 pub const APPLICATION_ID: &str = "quadlab";
@@ -249,7 +251,7 @@ impl Recorder for RerunRecorder {
 
         scene::log_static(&rec, info, &self.params).map_err(sdk_err)?;
         let n = info.airframe.rotors.len();
-        let batch = batch_records(&self.live);
+        let batch = batch_records(&self.live, expected_records(info));
         let plots = VehiclePlots::begin(&rec, n, paths::PLOTS, batch).map_err(sdk_err)?;
         let seg = self.params.trail_segment_len.max(2);
         self.params.trail_segment_len = seg;
@@ -299,7 +301,7 @@ impl Recorder for RerunRecorder {
             return self.begin(info);
         }
         let params = self.params.clone();
-        let batch = batch_records(&self.live);
+        let batch = batch_records(&self.live, expected_records(info));
         let Some(f) = self.flight()? else {
             return Ok(());
         };
@@ -442,7 +444,8 @@ impl Recorder for RerunRecorder {
 /// see no difference.
 const LIVE_BATCH: usize = 100;
 
-/// Records buffered before they are sent when the recording only goes to files.
+/// At most this many records are buffered before they are sent when the recording only goes
+/// to files.
 ///
 /// Nobody is waiting for the data, and what a chunk costs the SDK's file encoder is mostly
 /// per chunk (its schema and metadata), not per row: ten times fewer chunks took a saved
@@ -452,23 +455,34 @@ const LIVE_BATCH: usize = 100;
 /// while they fly, so the encoder thread works beside the flight, not after it.
 const FILE_BATCH: usize = 1000;
 
-/// How many records to buffer for these destinations: [`LIVE_BATCH`] if a viewer receives
-/// them, else [`FILE_BATCH`].
-fn batch_records(live: &[RerunMode]) -> usize {
+/// The records a flight like `info` logs, both ends included (`duration × rate + 1`).
+fn expected_records(info: &FlightInfo<'_>) -> usize {
+    (info.duration_s * info.log_rate_hz).round().max(0.0) as usize + 1
+}
+
+/// How many records to buffer for these destinations, for a flight expected to log
+/// `expected` records: [`LIVE_BATCH`] if a viewer receives them; else the flight cut into
+/// equal parts of at most [`FILE_BATCH`]. Equal parts, because a chunk of one row costs the
+/// encoder as much as one of a thousand: a 10 s flight at 100 Hz logs 1001 records, which
+/// in batches of 1000 left a one-row chunk per entity at the end (BENCHMARKS.md,
+/// 2026-12-25); now it is two of 501, and the first is encoded while the flight goes on.
+fn batch_records(live: &[RerunMode], expected: usize) -> usize {
     let viewer = live
         .iter()
         .any(|m| matches!(m, RerunMode::Spawn | RerunMode::Connect(_)));
     if viewer {
         LIVE_BATCH
     } else {
-        FILE_BATCH
+        let expected = expected.max(1);
+        expected.div_ceil(expected.div_ceil(FILE_BATCH))
     }
 }
 
 /// One vehicle's plotted series: where each goes and the values not yet sent.
 struct VehiclePlots {
-    signals: Vec<(Signal, EntityPath)>,
-    /// Per signal, the (time, value) pairs not yet sent (see [`LIVE_BATCH`]).
+    series: Vec<(Series, EntityPath)>,
+    /// Per series, the times and the values (one per line, row after row) not yet sent
+    /// (see [`LIVE_BATCH`]).
     pending: Vec<(Vec<f64>, Vec<f64>)>,
     /// Records since the scalars were last sent.
     pending_records: usize,
@@ -478,32 +492,35 @@ struct VehiclePlots {
 
 impl VehiclePlots {
     /// The series of a vehicle with `n_rotors` rotors under `root` (`plots` for vehicle 0,
-    /// `plots/<name>` for a fleet's others), their names, units and colours logged once.
+    /// `plots/<name>` for a fleet's others), their lines' names, units and colours logged once.
     fn begin(
         rec: &RecordingStream,
         n_rotors: usize,
         root: &str,
         batch: usize,
     ) -> ::rerun::RecordingStreamResult<VehiclePlots> {
-        let signals: Vec<(Signal, EntityPath)> = Signal::all(n_rotors)
+        let series: Vec<(Series, EntityPath)> = Series::all(n_rotors)
             .into_iter()
-            .map(|s| (s, EntityPath::from(paths::plots_at(root, &s.path()))))
+            .map(|s| {
+                let path = EntityPath::from(paths::plots_at(root, &s.path));
+                (s, path)
+            })
             .collect();
-        for (s, path) in &signals {
-            let (color, width) = s.style();
+        for (s, path) in &series {
+            let styles: Vec<_> = s.signals.iter().map(|l| l.style()).collect();
             rec.log_static(
                 path.clone(),
                 &SeriesLines::new()
-                    .with_names([s.label()])
-                    .with_colors([color])
-                    .with_widths([width]),
+                    .with_names(s.signals.iter().map(|l| l.label()))
+                    .with_colors(styles.iter().map(|(color, _)| *color))
+                    .with_widths(styles.iter().map(|(_, width)| *width)),
             )?;
         }
         Ok(VehiclePlots {
-            pending: vec![(Vec::new(), Vec::new()); signals.len()],
+            pending: vec![(Vec::new(), Vec::new()); series.len()],
             pending_records: 0,
             batch,
-            signals,
+            series,
         })
     }
 
@@ -514,11 +531,10 @@ impl VehiclePlots {
         timeline: TimelineName,
         r: &StepRecord,
     ) -> ::rerun::RecordingStreamResult<()> {
-        for ((signal, _), (times, values)) in self.signals.iter().zip(&mut self.pending) {
-            if let Some(v) = signal.value(r) {
-                times.push(r.t);
-                values.push(v);
-            }
+        for ((series, _), (times, values)) in self.series.iter().zip(&mut self.pending) {
+            times.push(r.t);
+            let value = |line: &series::Signal| line.value(r).unwrap_or(f64::NAN);
+            values.extend(series.signals.iter().map(value));
         }
         self.pending_records += 1;
         if self.pending_records >= self.batch {
@@ -527,18 +543,21 @@ impl VehiclePlots {
         Ok(())
     }
 
-    /// Sends every buffered scalar as one column chunk per signal, on `timeline`.
+    /// Sends every buffered row as one column chunk per series, on `timeline`: a row per
+    /// record, an instance per line.
     fn send(
         &mut self,
         rec: &RecordingStream,
         timeline: TimelineName,
     ) -> ::rerun::RecordingStreamResult<()> {
-        for ((_, path), (times, values)) in self.signals.iter().zip(&mut self.pending) {
+        for ((series, path), (times, values)) in self.series.iter().zip(&mut self.pending) {
             if times.is_empty() {
                 continue;
             }
+            let rows = times.len();
             let index = TimeColumn::new_duration_secs(timeline, times.drain(..));
-            let columns = Scalars::new(values.drain(..)).columns_of_unit_batches()?;
+            let columns = Scalars::new(values.drain(..))
+                .columns(std::iter::repeat_n(series.signals.len(), rows))?;
             rec.send_columns(path.clone(), [index], columns)?;
         }
         self.pending_records = 0;
@@ -790,14 +809,39 @@ mod tests {
     /// A watching viewer gets each simulated second (at 100 Hz) as it is flown; a recording
     /// that only goes to files is sent in fewer, larger chunks, whatever else was asked for.
     #[test]
-    fn a_viewer_is_fed_every_second_and_files_in_larger_chunks() {
+    fn a_viewer_is_fed_every_second_and_files_in_equal_larger_chunks() {
         use super::{batch_records, RerunMode, FILE_BATCH, LIVE_BATCH};
         let file = RerunMode::Save("a.rrd".into());
-        assert_eq!(batch_records(std::slice::from_ref(&file)), FILE_BATCH);
-        assert_eq!(batch_records(&[]), FILE_BATCH);
+        let files = |expected| batch_records(std::slice::from_ref(&file), expected);
+        assert_eq!(files(FILE_BATCH), FILE_BATCH);
+        assert_eq!(batch_records(&[], FILE_BATCH), FILE_BATCH);
+        // 10 s at 100 Hz: two sends of 501, not 1000 and a lone last record.
+        assert_eq!(files(1001), 501);
+        assert_eq!(files(2000), 1000);
+        assert_eq!(files(10_001), 910);
+        assert_eq!(files(201), 201);
+        assert_eq!(files(0), 1);
+        for expected in [1, 999, 1000, 1001, 1999, 2001, 60_001] {
+            let batch = files(expected);
+            let sends = expected.div_ceil(batch);
+            assert!(batch <= FILE_BATCH, "{expected}: {batch}");
+            assert_eq!(
+                sends,
+                expected.div_ceil(FILE_BATCH),
+                "{expected}: {sends} sends"
+            );
+            // The last send is as full as the others, give or take one record per send.
+            assert!(
+                expected - (sends - 1) * batch + sends >= batch,
+                "{expected}"
+            );
+        }
         for viewer in [RerunMode::Spawn, RerunMode::Connect(None)] {
-            assert_eq!(batch_records(&[file.clone(), viewer.clone()]), LIVE_BATCH);
-            assert_eq!(batch_records(&[viewer, file.clone()]), LIVE_BATCH);
+            assert_eq!(
+                batch_records(&[file.clone(), viewer.clone()], 1001),
+                LIVE_BATCH
+            );
+            assert_eq!(batch_records(&[viewer, file.clone()], 1001), LIVE_BATCH);
         }
         const { assert!(LIVE_BATCH <= 100 && FILE_BATCH > LIVE_BATCH) };
     }

@@ -10,9 +10,13 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
 2. Every entity in --paths exists in the recording.
 3. Every scalar series among them (paths under `plots/`) has exactly
    round(HZ * S) + 1 rows on the `sim_time` timeline: one per logged step, both ends included.
-4. For every CSV column that maps to a series (x, y, z -> plots/position/*, phi, theta, psi ->
-   plots/angles/*, u1..u4 -> plots/control/u*, omegaN -> plots/rotor_speed/omega_N, or a
-   column named by its entity path), the recorded value at each CSV time `t` equals the CSV's
+4. Every series has one value per line it names (its SeriesLines names) in every row. For
+   every CSV column that maps to a line of a series (one entity per plot, one instance per
+   line: x, x_ref, x_meas -> plots/position/x [0, 1, 2]; phi, phi_des, phi_meas (psi_ref) ->
+   plots/angles/phi [0, 1, 2]; u1..u4 -> plots/control/u*; omegaN, omega_wantedN ->
+   plots/rotor_speed [N-1, n+N-1]; voltageN -> plots/voltage [N-1]; wind_x.. -> plots/wind;
+   s_phi.. -> plots/surface/attitude, s_x.. -> plots/surface/position; or a column named by
+   its entity path, instance 0), the recorded value at each CSV time `t` equals the CSV's
    (relative tolerance --rtol, default 1e-9; CSV times are matched to sim_time in ns). The body
    transform's translation is checked against x, y, z too (f32 in rerun: rtol 1e-6).
 5. The file carries a viewer blueprint for application "quadlab".
@@ -57,19 +61,35 @@ def ok(msg: str) -> None:
     print(f"ok: {msg}")
 
 
-def column_entity(col: str, plots: str = "plots") -> str | None:
-    """The entity path (no leading slash) a timeseries.csv column corresponds to, for the
-    vehicle whose series are under `plots`."""
+def column_series(col: str, plots: str = "plots", n_rotors: int = 4) -> tuple[str, int] | None:
+    """The series entity path (no leading slash) and instance a timeseries.csv column
+    corresponds to, for the vehicle whose series are under `plots` (see src/telemetry/paths.rs:
+    one entity per plot, one instance per line)."""
     if "/" in col:
-        return col.strip("/")
-    if col in ("x", "y", "z"):
-        return f"{plots}/position/{col}"
-    if col in ("phi", "theta", "psi"):
-        return f"{plots}/angles/{col}"
+        return col.strip("/"), 0
+    axes, angles = "xyz", ("phi", "theta", "psi")
+    if m := re.fullmatch(r"([xyz])(_ref|_meas)?", col):
+        return f"{plots}/position/{m[1]}", {None: 0, "_ref": 1, "_meas": 2}[m[2]]
+    # The wanted angle is φ_d, θ_d from the position loop and ψ_ref from the reference.
+    wanted_angle = {"phi_des": "phi", "theta_des": "theta", "psi_ref": "psi"}
+    if col in wanted_angle:
+        return f"{plots}/angles/{wanted_angle[col]}", 1
+    if m := re.fullmatch(r"(phi|theta|psi)(_meas)?", col):
+        return f"{plots}/angles/{m[1]}", 2 if m[2] else 0
     if m := re.fullmatch(r"u([1-4])", col):
-        return f"{plots}/control/u{m[1]}"
+        return f"{plots}/control/u{m[1]}", 0
     if m := re.fullmatch(r"omega_?(\d+)", col):
-        return f"{plots}/rotor_speed/omega_{m[1]}"
+        return f"{plots}/rotor_speed", int(m[1]) - 1
+    if m := re.fullmatch(r"omega_wanted(\d+)", col):
+        return f"{plots}/rotor_speed", n_rotors + int(m[1]) - 1
+    if m := re.fullmatch(r"voltage(\d+)", col):
+        return f"{plots}/voltage", int(m[1]) - 1
+    if m := re.fullmatch(r"wind_([xyz])", col):
+        return f"{plots}/wind", axes.index(m[1])
+    if m := re.fullmatch(r"s_(phi|theta|psi)", col):
+        return f"{plots}/surface/attitude", angles.index(m[1])
+    if m := re.fullmatch(r"s_([xyz])", col):
+        return f"{plots}/surface/position", axes.index(m[1])
     return None
 
 
@@ -123,14 +143,16 @@ def check_vehicle(ds, present: set[str], csv_path: Path, plots: str, world: str,
     `world`/quad, against its own CSV."""
     label = f"[{plots}] " if plots != "plots" else ""
     cols, rows = read_csv(csv_path)
-    mapped = {c: column_entity(c, plots) for c in cols if c != "t"}
-    absent = {c: e for c, e in mapped.items() if e is not None and e not in present}
+    n_rotors = sum(1 for c in cols if re.fullmatch(r"omega_?\d+", c))
+    mapped = {c: column_series(c, plots, n_rotors) for c in cols if c != "t"}
+    absent = {c: m[0] for c, m in mapped.items() if m is not None and m[0] not in present}
     if absent:
         fail(f"{label}CSV columns whose series is not in the recording: {absent}")
     wanted = [p for p in paths if p.startswith(plots + "/")]
-    wanted += [e for e in mapped.values() if e is not None and e not in wanted]
+    wanted += sorted({m[0] for m in mapped.values() if m is not None} - set(wanted))
 
-    series: dict[str, dict[int, float]] = {}
+    series: dict[str, dict[int, list[float]]] = {}
+    lines = 0
     for p in wanted:
         df = ds.filter_contents(f"/{p}").reader(index=TIMELINE).to_pandas()
         col = scalar_column(p)
@@ -142,25 +164,37 @@ def check_vehicle(ds, present: set[str], csv_path: Path, plots: str, world: str,
         ns = df[TIMELINE].astype("int64")
         if ns.duplicated().any():
             fail(f"{p}: duplicate {TIMELINE} values")
-        series[p] = {int(t): float(first(v)) for t, v in zip(ns, df[col])}
-    ok(f"{label}{len(series)} scalar series with {expected_rows} rows each on {TIMELINE}")
+        series[p] = {int(t): [float(x) for x in v] for t, v in zip(ns, df[col])}
+        # One instance per named line, in every row: the legend names what is drawn.
+        names_col = f"/{p}:SeriesLines:names"
+        names = [list(v) for v in df[names_col].dropna()] if names_col in df.columns else []
+        counts = {len(v) for v in series[p].values()}
+        if not names:
+            fail(f"{p}: its lines are not named (no static SeriesLines names)")
+        if len(counts) != 1 or counts != {len(names[0])}:
+            fail(f"{p}: rows of {sorted(counts)} values for {len(names[0])} named lines")
+        lines += counts.pop() if len(counts) == 1 else 0
+    ok(f"{label}{len(series)} scalar series ({lines} lines) with {expected_rows} rows each "
+       f"on {TIMELINE}")
 
     checked = 0
-    for c, e in mapped.items():
-        if e is None:
+    for c, m in mapped.items():
+        if m is None:
             continue
+        e, k = m
         s = series[e]
         for r in rows:
             t_ns = round(r["t"] * 1e9)
-            v = next((s[k] for k in (t_ns, t_ns - 1, t_ns + 1) if k in s), None)
-            if v is None:
-                fail(f"{e}: no sample at t = {r['t']!r} s (csv column {c})")
+            row = next((s[j] for j in (t_ns, t_ns - 1, t_ns + 1) if j in s), None)
+            if row is None or k >= len(row):
+                fail(f"{e}[{k}]: no sample at t = {r['t']!r} s (csv column {c})")
+            v = row[k]
             if not close(v, r[c], rtol):
-                fail(f"{e} at t = {r['t']!r}: recorded {v!r}, csv {c} = {r[c]!r}")
+                fail(f"{e}[{k}] at t = {r['t']!r}: recorded {v!r}, csv {c} = {r[c]!r}")
             checked += 1
     if checked == 0:
         fail(f"{label}no CSV column maps to a recorded series (columns {cols})")
-    unmapped = [c for c, e in mapped.items() if e is None]
+    unmapped = [c for c, m in mapped.items() if m is None]
     ok(f"{label}{checked} values equal {csv_path.name} over {len(rows)} times "
        f"({len(mapped) - len(unmapped)} columns; not mapped, not compared: {unmapped or 'none'})")
 

@@ -42,41 +42,19 @@ fn vehicle_tabs(root: &str) -> Vec<ContainerLike> {
     let at = |p: String| paths::plots_at(root, &p);
     let positions: Vec<ContainerLike> = paths::AXES
         .iter()
-        .map(|a| {
-            let es = [
-                paths::position(a),
-                paths::position_ref(a),
-                paths::position_sensed(a),
-            ]
-            .map(at);
-            plot(root, &format!("{a} vs {a}_ref"), &es)
-        })
+        .map(|a| plot(root, &format!("{a} vs {a}_ref"), &[at(paths::position(a))]))
         .collect();
     let angles: Vec<ContainerLike> = paths::ANGLES
         .iter()
         .zip(["φ vs φ_d", "θ vs θ_d", "ψ vs ψ_ref"])
-        .map(|(a, title)| {
-            let es = [
-                paths::angle(a),
-                paths::angle_wanted(a),
-                paths::angle_sensed(a),
-            ]
-            .map(at);
-            plot(root, title, &es)
-        })
+        .map(|(a, title)| plot(root, title, &[at(paths::angle(a))]))
         .collect();
     let controls: Vec<ContainerLike> = (1..=4)
         .map(|i| plot(root, &format!("U{i}"), &[at(paths::control(i))]))
         .collect();
-    let surfaces = |range: std::ops::Range<usize>| -> Vec<String> {
-        paths::SURFACES[range]
-            .iter()
-            .map(|s| at(paths::surface(s)))
-            .collect()
-    };
     let surfaces = Vertical::new([
-        plot(root, "attitude surfaces", &surfaces(0..3)),
-        plot(root, "position surfaces", &surfaces(3..6)),
+        plot(root, "attitude surfaces", &[at(paths::attitude_surfaces())]),
+        plot(root, "position surfaces", &[at(paths::position_surfaces())]),
     ])
     .with_name("sliding surfaces");
     let group = |name: &str, g: &str| group_plot(name, &at(g.to_string()));

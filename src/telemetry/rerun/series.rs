@@ -1,7 +1,9 @@
 //! The scalar signals of a step: which value, which entity, how it is labelled and drawn.
 //!
-//! One [`Signal`] per plotted line. Its entity path comes from [`paths`], its value from the
-//! [`StepRecord`]; labels carry the unit, since the viewer shows nothing else about it.
+//! One [`Signal`] per plotted line, its value from the [`StepRecord`]; labels carry the unit,
+//! since the viewer shows nothing else about it. The lines of one plot are one [`Series`]: one
+//! entity (its path from [`paths`]) with a `Scalars` instance per line, named in the legend
+//! by its `SeriesLines`.
 
 use crate::telemetry::{paths, StepRecord};
 use ::rerun::Color;
@@ -52,46 +54,47 @@ const REF_COLOR: (u8, u8, u8) = (200, 200, 200);
 /// Sensed lines: one amber for all, thin, so noise and delay read against the truth.
 const SENSED_COLOR: (u8, u8, u8) = (255, 190, 60);
 
-impl Signal {
-    /// Every signal of a flight with `n_rotors` rotors, in the order of
-    /// [`paths::scalar_series`].
-    pub fn all(n_rotors: usize) -> Vec<Signal> {
+/// One plotted entity: the lines it draws, one `Scalars` instance each, in instance order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(super) struct Series {
+    /// Entity path below the vehicle's plots root ([`paths::PLOTS`] for vehicle 0).
+    pub path: String,
+    pub signals: Vec<Signal>,
+}
+
+impl Series {
+    /// Every series of a vehicle with `n_rotors` rotors, in the order of
+    /// [`paths::scalar_series`]; the instance order of each is the one its path's doc gives.
+    pub fn all(n_rotors: usize) -> Vec<Series> {
         use Signal::*;
+        let n = n_rotors;
         let mut v = Vec::new();
         for a in 0..3 {
-            v.extend([Position(a), PositionRef(a), PositionSensed(a)]);
+            let lines = vec![Position(a), PositionRef(a), PositionSensed(a)];
+            v.push(Series::new(paths::position(paths::AXES[a]), lines));
         }
         for a in 0..3 {
-            v.extend([Angle(a), AngleWanted(a), AngleSensed(a)]);
+            let lines = vec![Angle(a), AngleWanted(a), AngleSensed(a)];
+            v.push(Series::new(paths::angle(paths::ANGLES[a]), lines));
         }
-        v.extend((0..4).map(Control));
-        for i in 0..n_rotors {
-            v.extend([RotorSpeed(i), RotorSpeedWanted(i), Voltage(i)]);
-        }
-        v.extend((0..6).map(Surface));
-        v.extend((0..3).map(Wind));
+        v.extend((0..4).map(|i| Series::new(paths::control(i + 1), vec![Control(i)])));
+        let rotor_lines = (0..n).map(RotorSpeed).chain((0..n).map(RotorSpeedWanted));
+        v.extend([
+            Series::new(paths::rotor_speeds(), rotor_lines.collect()),
+            Series::new(paths::voltages(), (0..n).map(Voltage).collect()),
+            Series::new(paths::attitude_surfaces(), (0..3).map(Surface).collect()),
+            Series::new(paths::position_surfaces(), (3..6).map(Surface).collect()),
+            Series::new(paths::wind(), (0..3).map(Wind).collect()),
+        ]);
         v
     }
 
-    /// Entity path.
-    pub fn path(self) -> String {
-        use Signal::*;
-        match self {
-            Position(a) => paths::position(paths::AXES[a]),
-            PositionRef(a) => paths::position_ref(paths::AXES[a]),
-            PositionSensed(a) => paths::position_sensed(paths::AXES[a]),
-            Angle(a) => paths::angle(paths::ANGLES[a]),
-            AngleWanted(a) => paths::angle_wanted(paths::ANGLES[a]),
-            AngleSensed(a) => paths::angle_sensed(paths::ANGLES[a]),
-            Control(i) => paths::control(i + 1),
-            RotorSpeed(i) => paths::rotor_speed(i + 1),
-            RotorSpeedWanted(i) => paths::rotor_speed_wanted(i + 1),
-            Voltage(i) => paths::voltage(i + 1),
-            Surface(i) => paths::surface(paths::SURFACES[i]),
-            Wind(a) => paths::wind(paths::AXES[a]),
-        }
+    fn new(path: String, signals: Vec<Signal>) -> Series {
+        Series { path, signals }
     }
+}
 
+impl Signal {
     /// Legend label with unit.
     pub fn label(self) -> String {
         use Signal::*;
@@ -135,8 +138,8 @@ impl Signal {
         }
     }
 
-    /// The value at this step, or `None` if the record lacks it (fewer rotors than the
-    /// airframe: logged as a gap rather than a made-up number).
+    /// The value at this step, or `None` if the record lacks it (fewer rotor speeds than the
+    /// airframe has rotors: logged as NaN, never as a made-up number).
     pub fn value(self, r: &StepRecord) -> Option<f64> {
         use Signal::*;
         Some(match self {
@@ -162,16 +165,27 @@ mod tests {
     use super::*;
 
     #[test]
-    fn signals_follow_the_canonical_path_list() {
+    fn series_follow_the_canonical_path_list_with_every_signal_once() {
         for n in [4, 6, 8] {
-            let ours: Vec<String> = Signal::all(n).into_iter().map(Signal::path).collect();
-            assert_eq!(ours, paths::scalar_series(n));
+            let all = Series::all(n);
+            let ours: Vec<&str> = all.iter().map(|s| s.path.as_str()).collect();
+            assert_eq!(ours, paths::scalar_series());
+            let lines: Vec<Signal> = all.iter().flat_map(|s| s.signals.clone()).collect();
+            assert_eq!(lines.len(), 9 + 9 + 4 + 3 * n + 6 + 3);
+            for (k, a) in lines.iter().enumerate() {
+                assert!(!lines[..k].contains(a), "{a:?} twice");
+            }
         }
+        // Rotor i's actual speed is instance i - 1 of the rotor-speed series (paths' doc).
+        let rotors = &Series::all(6)[10];
+        assert_eq!(rotors.path, paths::rotor_speeds());
+        assert_eq!(rotors.signals[2], Signal::RotorSpeed(2));
+        assert_eq!(rotors.signals[6 + 2], Signal::RotorSpeedWanted(2));
     }
 
     #[test]
     fn labels_carry_units() {
-        for s in Signal::all(4) {
+        for s in Series::all(4).iter().flat_map(|s| s.signals.clone()) {
             let l = s.label();
             assert!(l.ends_with(']'), "{l}");
         }
