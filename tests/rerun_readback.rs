@@ -142,19 +142,18 @@ fn python_venv() -> String {
 }
 
 fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entities: &[String]) {
-    read_back_moving(venv, rrd, csv, rate, duration, entities, &[]);
+    read_back_with(venv, rrd, csv, rate, duration, entities, &[]);
 }
 
-/// [`read_back`], also checking that each of `moving` has a transform per logged step that
-/// turns.
-fn read_back_moving(
+/// [`read_back`] with more of read_back.py's checks (`--moving`, `--sliding`, `--bodies`).
+fn read_back_with(
     venv: &str,
     rrd: &Path,
     csv: &Path,
     rate: f64,
     duration: f64,
     entities: &[String],
-    moving: &[String],
+    checks: &[String],
 ) {
     let out = Command::new(Path::new(venv).join("bin/python"))
         .arg(repo().join("tests/rerun/read_back.py"))
@@ -163,7 +162,7 @@ fn read_back_moving(
         .args(["--log-rate", &rate.to_string()])
         .args(["--duration", &duration.to_string()])
         .args(["--paths", &entities.join(",")])
-        .args(["--moving", &moving.join(",")])
+        .args(checks)
         .output()
         .expect("cannot run the venv's python");
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -316,14 +315,56 @@ fn an_articulated_airframe_records_every_link_with_its_own_transform() {
     entities.push(format!("{}/body/spheres", paths::quad_link("arm_fore")));
     let links = [paths::quad_link("arm_upper"), paths::quad_link("arm_fore")];
     let venv = python_venv();
-    read_back_moving(
+    read_back_with(
         &venv,
         &out.join("recording.rrd"),
         &out.join("timeseries.csv"),
         100.0,
         3.0,
         &entities,
-        &links,
+        &["--moving".to_string(), links.join(",")],
+    );
+}
+
+/// A moving obstacle (`platform_landing_fuzzy`'s platform, swaying on a sine) is drawn where it
+/// is at every logged step: only a static obstacle has its pose logged once, since a static
+/// pose would hide every pose logged over time (the platform stood still in the viewer until
+/// 2026-12-25).
+#[test]
+fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
+    if skip_python() {
+        return;
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_platform");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (rate, duration) = (100.0, 3.0);
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .arg("run")
+        .arg(repo().join("scenarios/platform_landing_fuzzy.toml"))
+        .arg("--out")
+        .arg(&dir)
+        .args(["--rerun", "save", "--no-progress"])
+        .args(["--set", &format!("duration_s={duration}")])
+        .args(["--set", &format!("rates.log_hz={rate}")])
+        .output()
+        .unwrap();
+    // Three seconds into the approach the vehicle has not landed: exit 0 or 3 (criteria).
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let platform = paths::obstacle("platform");
+    let mut entities = paths::scalar_series();
+    entities.extend([paths::QUAD.to_string(), platform.clone()]);
+    read_back_with(
+        &python_venv(),
+        &dir.join("recording.rrd"),
+        &dir.join("timeseries.csv"),
+        rate,
+        duration,
+        &entities,
+        &["--sliding".to_string(), platform],
     );
 }
 
@@ -412,6 +453,8 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
         .args(["--log-rate", &rate.to_string()])
         .args(["--duration", &duration.to_string()])
         .args(["--paths", &entities.join(",")])
+        .arg("--bodies")
+        .arg(dir.join("bodies.csv"))
         .args(["--blueprint-vehicles", &names.join(",")]);
     for o in &others {
         cmd.args(["--vehicle", o]);

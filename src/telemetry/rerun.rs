@@ -59,19 +59,21 @@
 //! first camera frames the whole scene — double-click the vehicle to close in.)
 
 mod blueprint;
+mod columns;
 mod scene;
 mod series;
 mod sinks;
+mod vehicle;
 mod world;
 
 use super::{paths, FlightInfo, Recorder, RerunMode, StepRecord, TelemetryError};
 use crate::outcome::Outcome;
 use ::rerun::{
-    Arrows3D, EntityPath, LineStrip3D, LineStrips3D, Points3D, RecordingStream,
-    RecordingStreamBuilder, Scalars, SeriesLines, TextLog, TimeColumn, TimelineName, Transform3D,
+    EntityPath, RecordingStream, RecordingStreamBuilder, SeriesLines, TextLog, TimelineName,
 };
+use columns::ScalarColumn;
 use nalgebra::{UnitQuaternion, Vector3};
-use series::Series;
+use vehicle::{VehiclePlots, VehicleScene};
 
 /// Application id of quadlab recordings; the viewer keys remembered layouts on it.
 pub const APPLICATION_ID: &str = "quadlab";
@@ -142,9 +144,17 @@ struct Flight {
     world: Option<world::WorldScene>,
     /// Per moving joint of vehicle 0, where its sensed position is plotted (logged only for
     /// the joints a scenario declares a sensor for).
-    /// (path, name, styled yet): the series is named when its first reading comes, since only
-    /// then is it known to exist.
-    joint_sensed: Vec<(EntityPath, String, bool)>,
+    joint_sensed: Vec<SensedJoint>,
+}
+
+/// Where a joint's sensed position is plotted, and the readings not yet sent.
+struct SensedJoint {
+    path: EntityPath,
+    name: String,
+    /// The series is named when its first reading comes, since only then is it known to
+    /// exist.
+    styled: bool,
+    positions: ScalarColumn,
 }
 
 impl RerunRecorder {
@@ -269,9 +279,11 @@ impl Recorder for RerunRecorder {
                 .articulation
                 .links
                 .iter()
-                .map(|l| {
-                    let path = EntityPath::from(paths::joint_sensed(&l.joint.name));
-                    (path, format!("{} sensed", l.joint.name), false)
+                .map(|l| SensedJoint {
+                    path: EntityPath::from(paths::joint_sensed(&l.joint.name)),
+                    name: format!("{} sensed", l.joint.name),
+                    styled: false,
+                    positions: ScalarColumn::default(),
                 })
                 .collect(),
             rec,
@@ -365,9 +377,8 @@ impl Recorder for RerunRecorder {
         let Some(f) = self.flight()? else {
             return Ok(());
         };
-        f.world = Some(
-            world::WorldScene::begin(&f.rec, layout, crate::STANDARD_GRAVITY).map_err(sdk_err)?,
-        );
+        let (gravity, batch) = (crate::STANDARD_GRAVITY, f.scene.batch);
+        f.world = Some(world::WorldScene::begin(&f.rec, layout, gravity, batch).map_err(sdk_err)?);
         Ok(())
     }
 
@@ -376,20 +387,12 @@ impl Recorder for RerunRecorder {
             return Ok(());
         };
         // Vehicle 0's links move under its body transform, so it takes their poses relative
-        // to it; the timeline is already at this record's time.
-        for (path, x) in f.scene.links.iter().zip(r.links) {
-            f.rec
-                .log(
-                    path.clone(),
-                    &Transform3D::from_translation_rotation(
-                        f3(&x.translation.vector),
-                        quat(&x.rotation),
-                    ),
-                )
-                .map_err(sdk_err)?;
+        // to it; they go out with the vehicle's scene.
+        for ((_, poses), x) in f.scene.links.iter_mut().zip(r.links) {
+            poses.push(r.t, &x.translation.vector, &x.rotation);
         }
-        match &f.world {
-            Some(w) => w.record(&f.rec, r).map_err(sdk_err),
+        match &mut f.world {
+            Some(w) => w.record(&f.rec, f.timeline, r).map_err(sdk_err),
             None => Ok(()),
         }
     }
@@ -478,101 +481,20 @@ fn batch_records(live: &[RerunMode], expected: usize) -> usize {
     }
 }
 
-/// One vehicle's plotted series: where each goes and the values not yet sent.
-struct VehiclePlots {
-    series: Vec<(Series, EntityPath)>,
-    /// Per series, the times and the values (one per line, row after row) not yet sent
-    /// (see [`LIVE_BATCH`]).
-    pending: Vec<(Vec<f64>, Vec<f64>)>,
-    /// Records since the scalars were last sent.
-    pending_records: usize,
-    /// Records to buffer before sending ([`batch_records`]).
-    batch: usize,
-}
-
-impl VehiclePlots {
-    /// The series of a vehicle with `n_rotors` rotors under `root` (`plots` for vehicle 0,
-    /// `plots/<name>` for a fleet's others), their lines' names, units and colours logged once.
-    fn begin(
-        rec: &RecordingStream,
-        n_rotors: usize,
-        root: &str,
-        batch: usize,
-    ) -> ::rerun::RecordingStreamResult<VehiclePlots> {
-        let series: Vec<(Series, EntityPath)> = Series::all(n_rotors)
-            .into_iter()
-            .map(|s| {
-                let path = EntityPath::from(paths::plots_at(root, &s.path));
-                (s, path)
-            })
-            .collect();
-        for (s, path) in &series {
-            let styles: Vec<_> = s.signals.iter().map(|l| l.style()).collect();
-            rec.log_static(
-                path.clone(),
-                &SeriesLines::new()
-                    .with_names(s.signals.iter().map(|l| l.label()))
-                    .with_colors(styles.iter().map(|(color, _)| *color))
-                    .with_widths(styles.iter().map(|(_, width)| *width)),
-            )?;
-        }
-        Ok(VehiclePlots {
-            pending: vec![(Vec::new(), Vec::new()); series.len()],
-            pending_records: 0,
-            batch,
-            series,
-        })
-    }
-
-    /// Buffers the record's values; sends them once `batch` records are waiting.
-    fn push(
-        &mut self,
-        rec: &RecordingStream,
-        timeline: TimelineName,
-        r: &StepRecord,
-    ) -> ::rerun::RecordingStreamResult<()> {
-        for ((series, _), (times, values)) in self.series.iter().zip(&mut self.pending) {
-            times.push(r.t);
-            let value = |line: &series::Signal| line.value(r).unwrap_or(f64::NAN);
-            values.extend(series.signals.iter().map(value));
-        }
-        self.pending_records += 1;
-        if self.pending_records >= self.batch {
-            self.send(rec, timeline)?;
-        }
-        Ok(())
-    }
-
-    /// Sends every buffered row as one column chunk per series, on `timeline`: a row per
-    /// record, an instance per line.
-    fn send(
-        &mut self,
-        rec: &RecordingStream,
-        timeline: TimelineName,
-    ) -> ::rerun::RecordingStreamResult<()> {
-        for ((series, path), (times, values)) in self.series.iter().zip(&mut self.pending) {
-            if times.is_empty() {
-                continue;
-            }
-            let rows = times.len();
-            let index = TimeColumn::new_duration_secs(timeline, times.drain(..));
-            let columns = Scalars::new(values.drain(..))
-                .columns(std::iter::repeat_n(series.signals.len(), rows))?;
-            rec.send_columns(path.clone(), [index], columns)?;
-        }
-        self.pending_records = 0;
-        Ok(())
-    }
-}
-
 impl Flight {
-    /// Sends every vehicle's buffered scalars and 3D values.
+    /// Sends every vehicle's and the world's buffered values.
     fn send_scalars(&mut self) -> ::rerun::RecordingStreamResult<()> {
         self.plots.send(&self.rec, self.timeline)?;
         self.scene.send(&self.rec, self.timeline)?;
         for (scene, plots) in self.others.iter_mut().flatten() {
             plots.send(&self.rec, self.timeline)?;
             scene.send(&self.rec, self.timeline)?;
+        }
+        for j in &mut self.joint_sensed {
+            j.positions.send(&self.rec, &j.path, self.timeline)?;
+        }
+        if let Some(w) = &mut self.world {
+            w.send(&self.rec, self.timeline)?;
         }
         Ok(())
     }
@@ -589,12 +511,13 @@ impl Flight {
         self.scene.step(rec, self.timeline, r, params)?;
         self.plots.push(rec, self.timeline, r)?;
         for j in &r.sensed.joints {
-            if let Some((path, name, styled)) = self.joint_sensed.get_mut(j.joint) {
-                if !*styled {
-                    rec.log_static(path.clone(), &SeriesLines::new().with_names([name.clone()]))?;
-                    *styled = true;
+            if let Some(sensed) = self.joint_sensed.get_mut(j.joint) {
+                if !sensed.styled {
+                    let name = SeriesLines::new().with_names([sensed.name.clone()]);
+                    rec.log_static(sensed.path.clone(), &name)?;
+                    sensed.styled = true;
                 }
-                rec.log(path.clone(), &Scalars::new([j.position]))?;
+                sensed.positions.push(r.t, j.position);
             }
         }
 
@@ -610,188 +533,6 @@ impl Flight {
             }
             self.in_contact = Some(r.in_contact);
         }
-        Ok(())
-    }
-}
-
-/// One vehicle's moving 3D entities: body transform, thrust arrows, wind arrow, reference
-/// point, trail.
-///
-/// Their per-record values are buffered and sent as one column chunk per entity every
-/// `batch` records, like the scalars: logged row by row they were seven SDK rows a
-/// record (a transform, four arrows, the wind, the reference point) plus the trail head, and
-/// most of a saved recording's cost.
-struct VehicleScene {
-    root: String,
-    quad: EntityPath,
-    thrust: Vec<(EntityPath, Vector3<f64>)>,
-    wind: EntityPath,
-    reference: EntityPath,
-    trail_head: EntityPath,
-    trail: Vec<[f32; 3]>,
-    trail_segment: usize,
-    /// An articulated airframe's moving links (`world/quad/links/<link>`), by link index.
-    links: Vec<EntityPath>,
-    /// Records to buffer before sending ([`batch_records`]).
-    batch: usize,
-    /// What has been recorded since the last [`VehicleScene::send`].
-    pending: PendingScene,
-}
-
-/// A vehicle's buffered 3D values, one entry per record (per rotor for the thrust arrows).
-#[derive(Default)]
-struct PendingScene {
-    times: Vec<f64>,
-    translations: Vec<[f32; 3]>,
-    rotations: Vec<::rerun::Quaternion>,
-    /// Per rotor: (times, arrow vectors); a record lacking a rotor's thrust leaves a gap.
-    thrusts: Vec<(Vec<f64>, Vec<[f32; 3]>)>,
-    wind_origins: Vec<[f32; 3]>,
-    wind_vectors: Vec<[f32; 3]>,
-    reference: Vec<[f32; 3]>,
-    trail_heads: Vec<LineStrip3D>,
-}
-
-impl VehicleScene {
-    /// The entities of the vehicle `info` describes, under `root`.
-    fn new(info: &FlightInfo<'_>, root: &str, segment_len: usize, batch: usize) -> VehicleScene {
-        let at = |p: &str| EntityPath::from(paths::at(root, p));
-        let n_rotors = info.airframe.rotors.len();
-        VehicleScene {
-            root: root.to_string(),
-            quad: at(paths::QUAD),
-            thrust: (0..n_rotors)
-                .map(|i| {
-                    let mount = scene::rotor_mount(info.airframe, i);
-                    (at(&paths::thrust_of(&mount.entity)), mount.axis)
-                })
-                .collect(),
-            wind: at(paths::WIND_ARROW),
-            reference: at(paths::REFERENCE_POINT),
-            trail_head: at(paths::TRAIL_HEAD),
-            trail: Vec::with_capacity(segment_len + 1),
-            trail_segment: 0,
-            batch,
-            links: info
-                .airframe
-                .articulation
-                .links
-                .iter()
-                .map(|l| at(&paths::quad_link(&l.name)))
-                .collect(),
-            pending: PendingScene {
-                thrusts: vec![(Vec::new(), Vec::new()); n_rotors],
-                ..PendingScene::default()
-            },
-        }
-    }
-
-    fn segment_path(&self) -> String {
-        paths::at(&self.root, &paths::trail_segment(self.trail_segment))
-    }
-
-    /// Buffers the record's pose, arrows, reference point and trail head; logs a finished
-    /// trail segment at once (the timeline is already set). Sends the buffer when it holds
-    /// `batch` records.
-    fn step(
-        &mut self,
-        rec: &RecordingStream,
-        timeline: TimelineName,
-        r: &StepRecord,
-        params: &RerunParameters,
-    ) -> ::rerun::RecordingStreamResult<()> {
-        let p = &mut self.pending;
-        p.times.push(r.t);
-        p.translations.push(f3(&r.p_w));
-        p.rotations.push(quat(&r.q_wb));
-        for (i, ((times, vectors), (_, axis))) in p.thrusts.iter_mut().zip(&self.thrust).enumerate()
-        {
-            if let Some(thrust) = r.thrusts.get(i) {
-                times.push(r.t);
-                vectors.push(f3(&(axis * (thrust * params.thrust_scale_m_per_n))));
-            }
-        }
-        p.wind_origins.push(f3(&r.p_w));
-        p.wind_vectors.push(f3(&(r.wind_w * params.wind_scale_s)));
-        p.reference.push(f3(&r.reference.p_w));
-
-        self.trail.push(f3(&r.p_w));
-        if self.trail.len() > params.trail_segment_len {
-            rec.log(
-                self.segment_path(),
-                &LineStrips3D::new([LineStrip3D::from_iter(self.trail.iter().copied())])
-                    .with_colors([scene::trail_color()])
-                    .with_radii([params.trail_radius_m as f32]),
-            )?;
-            self.trail_segment += 1;
-            let last = self.trail[self.trail.len() - 1];
-            self.trail.clear();
-            self.trail.push(last);
-        }
-        self.pending
-            .trail_heads
-            .push(LineStrip3D::from_iter(self.trail.iter().copied()));
-        if self.pending.times.len() >= self.batch {
-            self.send(rec, timeline)?;
-        }
-        Ok(())
-    }
-
-    /// Sends everything buffered, one column chunk per entity.
-    fn send(
-        &mut self,
-        rec: &RecordingStream,
-        timeline: TimelineName,
-    ) -> ::rerun::RecordingStreamResult<()> {
-        let p = &mut self.pending;
-        if p.times.is_empty() {
-            return Ok(());
-        }
-        let index = |times: &[f64]| TimeColumn::new_duration_secs(timeline, times.iter().copied());
-        rec.send_columns(
-            self.quad.clone(),
-            [index(&p.times)],
-            Transform3D::update_fields()
-                .with_many_translation(p.translations.drain(..))
-                .with_many_quaternion(p.rotations.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        for ((times, vectors), (path, _)) in p.thrusts.iter_mut().zip(&self.thrust) {
-            if times.is_empty() {
-                continue;
-            }
-            rec.send_columns(
-                path.clone(),
-                [index(times)],
-                Arrows3D::update_fields()
-                    .with_vectors(vectors.drain(..))
-                    .columns_of_unit_batches()?,
-            )?;
-            times.clear();
-        }
-        rec.send_columns(
-            self.wind.clone(),
-            [index(&p.times)],
-            Arrows3D::update_fields()
-                .with_origins(p.wind_origins.drain(..))
-                .with_vectors(p.wind_vectors.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        rec.send_columns(
-            self.reference.clone(),
-            [index(&p.times)],
-            Points3D::update_fields()
-                .with_positions(p.reference.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        rec.send_columns(
-            self.trail_head.clone(),
-            [index(&p.times)],
-            LineStrips3D::update_fields()
-                .with_strips(p.trail_heads.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        p.times.clear();
         Ok(())
     }
 }

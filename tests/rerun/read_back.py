@@ -29,6 +29,11 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
    of that name whose time-series views all have their origin under that vehicle's plots root
    (plots for the first, plots/<name> for the others) and cover its position, angle and
    control series; and one 3D view of /world, which holds every vehicle.
+9. With --bodies CSV (a flight's bodies.csv): every body is drawn at the CSV's position and
+   attitude at every logged step, and every cable's tension and swing plots and line have a
+   row at each step it is attached, the plotted values equal to the CSV's.
+10. Every entity in --sliding (optional) has a Transform3D translation at every logged step,
+   and not the same one throughout (a moving obstacle).
 
 Uses `rerun.server.Server` + the catalog dataframe reader (rerun-sdk[datafusion]) and
 `rerun.experimental.RrdReader` for the blueprint listing. Set up the environment with
@@ -214,6 +219,77 @@ def check_vehicle(ds, present: set[str], csv_path: Path, plots: str, world: str,
         ok(f"{quad} translation follows x, y, z of {csv_path.name} at all {len(rows)} times")
 
 
+def rows_of(ds, entity: str, col: str) -> dict[int, object]:
+    """`entity`'s component column `col` (e.g. Transform3D:translation) by sim_time in ns."""
+    df = ds.filter_contents(f"/{entity}").reader(index=TIMELINE).to_pandas()
+    name = f"/{entity}:{col}"
+    if name not in df.columns:
+        fail(f"{entity} has no {col} (columns: {list(df.columns)})")
+    df = df[df[name].notna()]
+    return {int(t): v for t, v in zip(df[TIMELINE].astype("int64"), df[name])}
+
+
+def at_time(by_t: dict[int, object], t: float):
+    t_ns = round(t * 1e9)
+    return next((by_t[k] for k in (t_ns, t_ns - 1, t_ns + 1) if k in by_t), None)
+
+
+def check_bodies(ds, csv_path: Path, expected_rows: int, rtol: float) -> None:
+    """Check 9: each body of bodies.csv (`<body>.x` …) is drawn at its position and attitude
+    at every logged step (f32 in rerun: rtol 1e-6), and each cable (`<cable>.tension_n` …)
+    plots its tension and swing at every step it is attached, equal to the CSV."""
+    cols, rows = read_csv(csv_path)
+    bodies = [c[:-2] for c in cols if c.endswith(".x") and f"{c[:-2]}.qw" in cols]
+    cables = [c[: -len(".tension_n")] for c in cols if c.endswith(".tension_n")]
+    if not bodies and not cables:
+        fail(f"{csv_path} names no body and no cable (columns {cols[:12]}…)")
+    for b in bodies:
+        entity = f"world/bodies/{b}"
+        moves = rows_of(ds, entity, "Transform3D:translation")
+        turns = rows_of(ds, entity, "Transform3D:quaternion")
+        if len(moves) != expected_rows or len(turns) != expected_rows:
+            fail(f"{entity}: {len(moves)} translations and {len(turns)} rotations, "
+                 f"expected {expected_rows}")
+        for r in rows:
+            p = first(at_time(moves, r["t"]))
+            q = first(at_time(turns, r["t"]))
+            want = [r[f"{b}.{k}"] for k in "xyz"]
+            if p is None or not all(close(float(a), w, 1e-6) for a, w in zip(p, want)):
+                fail(f"{entity} at t = {r['t']!r}: drawn at {p}, bodies.csv {want}")
+            q_csv = [r[f"{b}.q{k}"] for k in "xyzw"]
+            if q is None or abs(sum(float(a) * w for a, w in zip(q, q_csv))) < 1 - 1e-6:
+                fail(f"{entity} at t = {r['t']!r}: attitude {q}, bodies.csv {q_csv}")
+    for c in cables:
+        attached = [r for r in rows if r[f"{c}.released"] == 0]
+        for plot, key in ((f"plots/tension/{c}", "tension_n"), (f"plots/swing/{c}", "swing_rad")):
+            by_t = rows_of(ds, plot, "Scalars:scalars")
+            if len(by_t) != len(attached):
+                fail(f"{plot}: {len(by_t)} rows, {len(attached)} records with {c} attached")
+            for r in attached:
+                v = first(at_time(by_t, r["t"]))
+                if v is None or not close(float(v), r[f"{c}.{key}"], rtol):
+                    fail(f"{plot} at t = {r['t']!r}: {v}, bodies.csv {r[f'{c}.{key}']}")
+        line = rows_of(ds, f"world/attachments/{c}", "LineStrips3D:strips")
+        if len(line) != len(attached):
+            fail(f"world/attachments/{c}: {len(line)} lines, {len(attached)} attached records")
+    ok(f"{len(bodies)} bodies drawn and {len(cables)} cables plotted as {csv_path.name} says, "
+       f"over {len(rows)} times")
+
+
+def check_sliding(ds, entity: str, expected_rows: int) -> None:
+    """Check 10: `entity` has a Transform3D translation at every logged step, and not the same
+    one throughout (a moving obstacle)."""
+    moves = rows_of(ds, entity, "Transform3D:translation")
+    if len(moves) != expected_rows:
+        fail(f"{entity}: {len(moves)} translations over time, expected {expected_rows} "
+             "(a static pose hides every pose logged over time)")
+    ps = [tuple(float(c) for c in first(v)) for v in moves.values()]
+    travel = max(math.dist(p, ps[0]) for p in ps)
+    if travel < 1e-3:
+        fail(f"{entity}: never moves (at most {travel:.2e} m)")
+    ok(f"{entity}: {len(ps)} translations, moving up to {travel:.3f} m from the first")
+
+
 def blueprint_items(rrd: Path, bp) -> dict[str, dict[str, object]]:
     """Every entity of blueprint store `bp` with the last value of each of its component
     columns (a view's class, name and origin, a container's name and children, a view's
@@ -309,6 +385,10 @@ def main() -> None:
     ap.add_argument("--moving", default="", help="comma-separated entities whose transform must move")
     ap.add_argument("--vehicle", action="append", default=[],
                     help="CSV,PLOTS_ROOT,WORLD_ROOT of one more vehicle of a fleet")
+    ap.add_argument("--bodies", type=Path, default=None,
+                    help="bodies.csv of the flight: its bodies and cables (check 9)")
+    ap.add_argument("--sliding", default="",
+                    help="comma-separated entities whose translation must change (check 10)")
     ap.add_argument("--blueprint-vehicles", default="",
                     help="comma-separated vehicle names, in index order, each needing its own tab")
     args = ap.parse_args()
@@ -351,6 +431,11 @@ def main() -> None:
             if turn < 1e-3:
                 fail(f"{p}: its transform never turns (at most {turn:.2e} rad)")
             ok(f"{p}: {len(qs)} transforms, turning up to {turn:.3f} rad from the first")
+
+        if args.bodies is not None:
+            check_bodies(ds, args.bodies, expected_rows, args.rtol)
+        for p in [m.strip().strip("/") for m in args.sliding.split(",") if m.strip()]:
+            check_sliding(ds, p, expected_rows)
 
     bps = [b for b in rr.experimental.RrdReader(args.rrd).blueprints()
            if b.application_id == APPLICATION_ID]

@@ -2,12 +2,13 @@
 //! (logged once, moved by their transforms), attachments as line strips coloured by tension
 //! (grey and thin while slack), and swing and tension plots per attachment.
 
+use super::columns::{time_column, Poses, ScalarColumn};
 use super::{f3, quat};
 use crate::telemetry::{paths, WorldRecord};
 use crate::world::{ShapeSpec, WorldLayout};
 use ::rerun::{
     Boxes3D, Capsules3D, Color, Cylinders3D, Ellipsoids3D, EntityPath, FillMode, LineStrip3D,
-    LineStrips3D, RecordingStream, RecordingStreamResult, Rgba32, Scalars, SeriesLines,
+    LineStrips3D, RecordingStream, RecordingStreamResult, Rgba32, SeriesLines, TimelineName,
     Transform3D,
 };
 use nalgebra::Vector3;
@@ -16,15 +17,59 @@ const BODY: Color = Color(Rgba32::from_unmultiplied_rgba(230, 150, 40, 255));
 const OBSTACLE: Color = Color(Rgba32::from_unmultiplied_rgba(150, 150, 160, 200));
 const SLACK: Color = Color(Rgba32::from_unmultiplied_rgba(160, 160, 160, 255));
 
-/// Entity paths of the world, resolved once.
+/// The world's entities, resolved once, and what has been recorded for them since the last
+/// [`WorldScene::send`].
 pub(super) struct WorldScene {
-    bodies: Vec<EntityPath>,
-    obstacles: Vec<(EntityPath, bool)>,
-    attachments: Vec<(EntityPath, EntityPath, EntityPath)>,
+    bodies: Vec<(EntityPath, Poses)>,
+    /// The moving obstacles, by their index among the scenario's obstacles (the others are
+    /// posed once, statically: a static pose would hide every pose logged over time).
+    moving_obstacles: Vec<(usize, EntityPath, Poses)>,
+    attachments: Vec<Attachment>,
     /// Joint position series of an articulated vehicle.
-    joints: Vec<EntityPath>,
+    joints: Vec<(EntityPath, ScalarColumn)>,
     /// Tension drawn fully red, N (twice the hanging weight of the heaviest body).
     full_scale_n: f64,
+    /// Records to buffer before sending.
+    batch: usize,
+    /// Records since the last send.
+    pending_records: usize,
+}
+
+/// A cable: its line (redrawn every record), swing and tension plots.
+struct Attachment {
+    line: EntityPath,
+    swing: EntityPath,
+    tension: EntityPath,
+    times: Vec<f64>,
+    strips: Vec<LineStrip3D>,
+    colors: Vec<Color>,
+    radii: Vec<f32>,
+    swings: ScalarColumn,
+    tensions: ScalarColumn,
+    /// Whether the last record found it released (its line is cleared once, then nothing is
+    /// logged for it while it stays so).
+    released: bool,
+}
+
+impl Attachment {
+    fn send(&mut self, rec: &RecordingStream, timeline: TimelineName) -> RecordingStreamResult<()> {
+        self.swings.send(rec, &self.swing, timeline)?;
+        self.tensions.send(rec, &self.tension, timeline)?;
+        if self.times.is_empty() {
+            return Ok(());
+        }
+        rec.send_columns(
+            self.line.clone(),
+            [time_column(timeline, &self.times)],
+            LineStrips3D::update_fields()
+                .with_strips(self.strips.drain(..))
+                .with_colors(self.colors.drain(..))
+                .with_radii(self.radii.drain(..))
+                .columns_of_unit_batches()?,
+        )?;
+        self.times.clear();
+        Ok(())
+    }
 }
 
 /// One shape as a rerun archetype at its entity's origin.
@@ -77,33 +122,37 @@ fn log_shape(
 }
 
 impl WorldScene {
-    /// Logs every static shape and the plot styles.
+    /// Logs every static shape, the static obstacles' poses and the plot styles; `batch`
+    /// records are buffered before each send.
     pub(super) fn begin(
         rec: &RecordingStream,
         layout: &WorldLayout,
         gravity: f64,
+        batch: usize,
     ) -> RecordingStreamResult<WorldScene> {
         let mut bodies = Vec::new();
         for b in &layout.bodies {
             let path = EntityPath::from(paths::body(&b.name));
             log_shape(rec, &path, &b.shape, BODY)?;
-            bodies.push(path);
+            bodies.push((path, Poses::default()));
         }
-        let mut obstacles = Vec::new();
-        for o in &layout.obstacles {
+        let mut moving_obstacles = Vec::new();
+        for (k, o) in layout.obstacles.iter().enumerate() {
             let path = EntityPath::from(paths::obstacle(&o.name));
             log_shape(rec, &path, &o.shape, OBSTACLE)?;
-            // Static ones get their pose once; moving ones every record.
+            if o.motion.is_some() {
+                moving_obstacles.push((k, path, Poses::default()));
+                continue;
+            }
             let pose = nalgebra::UnitQuaternion::from_euler_angles(
                 o.attitude[0],
                 o.attitude[1],
                 o.attitude[2],
             );
             rec.log_static(
-                path.clone(),
+                path,
                 &Transform3D::from_translation_rotation(f3(&o.position.into()), quat(&pose)),
             )?;
-            obstacles.push((path, o.motion.is_some()));
         }
         let mut attachments = Vec::new();
         for a in &layout.attachments {
@@ -111,57 +160,69 @@ impl WorldScene {
                 EntityPath::from(paths::swing(&a.name)),
                 EntityPath::from(paths::tension(&a.name)),
             );
-            rec.log_static(
-                swing.clone(),
-                &SeriesLines::new().with_names([a.name.clone()]),
-            )?;
-            rec.log_static(
-                tension.clone(),
-                &SeriesLines::new().with_names([a.name.clone()]),
-            )?;
-            attachments.push((EntityPath::from(paths::attachment(&a.name)), swing, tension));
+            for plot in [&swing, &tension] {
+                rec.log_static(
+                    plot.clone(),
+                    &SeriesLines::new().with_names([a.name.clone()]),
+                )?;
+            }
+            attachments.push(Attachment {
+                line: EntityPath::from(paths::attachment(&a.name)),
+                swing,
+                tension,
+                times: Vec::new(),
+                strips: Vec::new(),
+                colors: Vec::new(),
+                radii: Vec::new(),
+                swings: ScalarColumn::default(),
+                tensions: ScalarColumn::default(),
+                released: false,
+            });
         }
         let mut joints = Vec::new();
         for j in &layout.joints {
             let path = EntityPath::from(paths::joint(j));
             rec.log_static(path.clone(), &SeriesLines::new().with_names([j.clone()]))?;
-            joints.push(path);
+            joints.push((path, ScalarColumn::default()));
         }
         let heaviest = layout.bodies.iter().map(|b| b.mass_kg).fold(0.0, f64::max);
         Ok(WorldScene {
             bodies,
-            obstacles,
+            moving_obstacles,
             attachments,
             joints,
             full_scale_n: (2.0 * heaviest * gravity).max(1e-3),
+            batch: batch.max(1),
+            pending_records: 0,
         })
     }
 
-    /// Moves bodies and kinematic obstacles, redraws the cables, plots swing and tension.
+    /// Buffers the bodies' and moving obstacles' poses, the cables and their swing and
+    /// tension, the joints' positions; sends them once `batch` records are waiting. A cable
+    /// that is released is cleared at once (the timeline is at this record's time).
     pub(super) fn record(
-        &self,
+        &mut self,
         rec: &RecordingStream,
+        timeline: TimelineName,
         r: &WorldRecord<'_>,
     ) -> RecordingStreamResult<()> {
-        for (path, b) in self.bodies.iter().zip(r.bodies) {
-            rec.log(
-                path.clone(),
-                &Transform3D::from_translation_rotation(f3(&b.p_w), quat(&b.q_wb)),
-            )?;
+        for ((_, poses), b) in self.bodies.iter_mut().zip(r.bodies) {
+            poses.push(r.t, &b.p_w, &b.q_wb);
         }
-        for ((path, moving), (p, q)) in self.obstacles.iter().zip(r.obstacles) {
-            if *moving {
-                rec.log(
-                    path.clone(),
-                    &Transform3D::from_translation_rotation(f3(p), quat(q)),
-                )?;
+        for (k, _, poses) in &mut self.moving_obstacles {
+            if let Some((p, q)) = r.obstacles.get(*k) {
+                poses.push(r.t, p, q);
             }
         }
-        for ((line, swing, tension), a) in self.attachments.iter().zip(r.attachments) {
+        for (cable, a) in self.attachments.iter_mut().zip(r.attachments) {
             if a.released {
-                rec.log(line.clone(), &::rerun::Clear::flat())?;
+                if !cable.released {
+                    rec.log(cable.line.clone(), &::rerun::Clear::flat())?;
+                }
+                cable.released = true;
                 continue;
             }
+            cable.released = false;
             let (color, radius) = if a.taut {
                 let s = (a.tension_n / self.full_scale_n).clamp(0.0, 1.0);
                 let c = Rgba32::from_unmultiplied_rgba(
@@ -174,18 +235,44 @@ impl WorldScene {
             } else {
                 (SLACK, 0.002)
             };
-            rec.log(
-                line.clone(),
-                &LineStrips3D::new([LineStrip3D::from_iter([f3(&a.from_w), f3(&a.to_w)])])
-                    .with_colors([color])
-                    .with_radii([radius]),
-            )?;
-            rec.log(swing.clone(), &Scalars::new([a.swing_rad]))?;
-            rec.log(tension.clone(), &Scalars::new([a.tension_n]))?;
+            cable.times.push(r.t);
+            cable
+                .strips
+                .push(LineStrip3D::from_iter([f3(&a.from_w), f3(&a.to_w)]));
+            cable.colors.push(color);
+            cable.radii.push(radius);
+            cable.swings.push(r.t, a.swing_rad);
+            cable.tensions.push(r.t, a.tension_n);
         }
-        for (path, j) in self.joints.iter().zip(r.joints) {
-            rec.log(path.clone(), &Scalars::new([j.position]))?;
+        for ((_, positions), j) in self.joints.iter_mut().zip(r.joints) {
+            positions.push(r.t, j.position);
         }
+        self.pending_records += 1;
+        if self.pending_records >= self.batch {
+            self.send(rec, timeline)?;
+        }
+        Ok(())
+    }
+
+    /// Sends everything buffered, one column chunk per entity.
+    pub(super) fn send(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+    ) -> RecordingStreamResult<()> {
+        for (path, poses) in &mut self.bodies {
+            poses.send(rec, path, timeline)?;
+        }
+        for (_, path, poses) in &mut self.moving_obstacles {
+            poses.send(rec, path, timeline)?;
+        }
+        for cable in &mut self.attachments {
+            cable.send(rec, timeline)?;
+        }
+        for (path, positions) in &mut self.joints {
+            positions.send(rec, path, timeline)?;
+        }
+        self.pending_records = 0;
         Ok(())
     }
 }

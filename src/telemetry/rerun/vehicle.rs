@@ -1,0 +1,283 @@
+//! One vehicle's per-record entities in a recording: its moving 3D scene (body transform,
+//! links, thrust and wind arrows, reference point, trail) and its plotted series, buffered and
+//! sent as one column chunk per entity (see [`columns`](super::columns)).
+
+use super::columns::{time_column, Poses};
+use super::series::{Series, Signal};
+use super::{f3, scene, RerunParameters};
+use crate::telemetry::{paths, FlightInfo, StepRecord};
+use ::rerun::{
+    Arrows3D, EntityPath, LineStrip3D, LineStrips3D, Points3D, RecordingStream, Scalars,
+    SeriesLines, TimelineName,
+};
+use nalgebra::Vector3;
+
+/// One vehicle's moving 3D entities: body transform, thrust arrows, wind arrow, reference
+/// point, trail.
+///
+/// Their per-record values are buffered and sent as one column chunk per entity every
+/// `batch` records, like the scalars: logged row by row they were seven SDK rows a
+/// record (a transform, four arrows, the wind, the reference point) plus the trail head, and
+/// most of a saved recording's cost.
+pub(super) struct VehicleScene {
+    root: String,
+    quad: EntityPath,
+    thrust: Vec<(EntityPath, Vector3<f64>)>,
+    wind: EntityPath,
+    reference: EntityPath,
+    trail_head: EntityPath,
+    trail: Vec<[f32; 3]>,
+    trail_segment: usize,
+    /// The body's transform at each record.
+    pose: Poses,
+    /// An articulated airframe's moving links (`world/quad/links/<link>`), by link index,
+    /// and their transforms relative to the body (from the world records).
+    pub links: Vec<(EntityPath, Poses)>,
+    /// Records to buffer before sending ([`batch_records`](super::batch_records)).
+    pub batch: usize,
+    /// What has been recorded since the last [`VehicleScene::send`].
+    pending: PendingScene,
+}
+
+/// A vehicle's buffered 3D values, one entry per record (per rotor for the thrust arrows).
+#[derive(Default)]
+struct PendingScene {
+    times: Vec<f64>,
+    /// Per rotor: (times, arrow vectors); a record lacking a rotor's thrust leaves a gap.
+    thrusts: Vec<(Vec<f64>, Vec<[f32; 3]>)>,
+    wind_origins: Vec<[f32; 3]>,
+    wind_vectors: Vec<[f32; 3]>,
+    reference: Vec<[f32; 3]>,
+    trail_heads: Vec<LineStrip3D>,
+}
+
+impl VehicleScene {
+    /// The entities of the vehicle `info` describes, under `root`.
+    pub fn new(
+        info: &FlightInfo<'_>,
+        root: &str,
+        segment_len: usize,
+        batch: usize,
+    ) -> VehicleScene {
+        let at = |p: &str| EntityPath::from(paths::at(root, p));
+        let n_rotors = info.airframe.rotors.len();
+        VehicleScene {
+            root: root.to_string(),
+            quad: at(paths::QUAD),
+            thrust: (0..n_rotors)
+                .map(|i| {
+                    let mount = scene::rotor_mount(info.airframe, i);
+                    (at(&paths::thrust_of(&mount.entity)), mount.axis)
+                })
+                .collect(),
+            wind: at(paths::WIND_ARROW),
+            reference: at(paths::REFERENCE_POINT),
+            trail_head: at(paths::TRAIL_HEAD),
+            trail: Vec::with_capacity(segment_len + 1),
+            trail_segment: 0,
+            batch,
+            links: info
+                .airframe
+                .articulation
+                .links
+                .iter()
+                .map(|l| (at(&paths::quad_link(&l.name)), Poses::default()))
+                .collect(),
+            pose: Poses::default(),
+            pending: PendingScene {
+                thrusts: vec![(Vec::new(), Vec::new()); n_rotors],
+                ..PendingScene::default()
+            },
+        }
+    }
+
+    fn segment_path(&self) -> String {
+        paths::at(&self.root, &paths::trail_segment(self.trail_segment))
+    }
+
+    /// Buffers the record's pose, arrows, reference point and trail head; logs a finished
+    /// trail segment at once (the timeline is already set). Sends the buffer when it holds
+    /// `batch` records.
+    pub fn step(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+        r: &StepRecord,
+        params: &RerunParameters,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        self.pose.push(r.t, &r.p_w, &r.q_wb);
+        let p = &mut self.pending;
+        p.times.push(r.t);
+        for (i, ((times, vectors), (_, axis))) in p.thrusts.iter_mut().zip(&self.thrust).enumerate()
+        {
+            if let Some(thrust) = r.thrusts.get(i) {
+                times.push(r.t);
+                vectors.push(f3(&(axis * (thrust * params.thrust_scale_m_per_n))));
+            }
+        }
+        p.wind_origins.push(f3(&r.p_w));
+        p.wind_vectors.push(f3(&(r.wind_w * params.wind_scale_s)));
+        p.reference.push(f3(&r.reference.p_w));
+
+        self.trail.push(f3(&r.p_w));
+        if self.trail.len() > params.trail_segment_len {
+            rec.log(
+                self.segment_path(),
+                &LineStrips3D::new([LineStrip3D::from_iter(self.trail.iter().copied())])
+                    .with_colors([scene::trail_color()])
+                    .with_radii([params.trail_radius_m as f32]),
+            )?;
+            self.trail_segment += 1;
+            let last = self.trail[self.trail.len() - 1];
+            self.trail.clear();
+            self.trail.push(last);
+        }
+        self.pending
+            .trail_heads
+            .push(LineStrip3D::from_iter(self.trail.iter().copied()));
+        if self.pending.times.len() >= self.batch {
+            self.send(rec, timeline)?;
+        }
+        Ok(())
+    }
+
+    /// Sends everything buffered, one column chunk per entity.
+    pub fn send(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        self.pose.send(rec, &self.quad, timeline)?;
+        for (path, poses) in &mut self.links {
+            poses.send(rec, path, timeline)?;
+        }
+        let p = &mut self.pending;
+        if p.times.is_empty() {
+            return Ok(());
+        }
+        let index = |times: &[f64]| time_column(timeline, times);
+        for ((times, vectors), (path, _)) in p.thrusts.iter_mut().zip(&self.thrust) {
+            if times.is_empty() {
+                continue;
+            }
+            rec.send_columns(
+                path.clone(),
+                [index(times)],
+                Arrows3D::update_fields()
+                    .with_vectors(vectors.drain(..))
+                    .columns_of_unit_batches()?,
+            )?;
+            times.clear();
+        }
+        rec.send_columns(
+            self.wind.clone(),
+            [index(&p.times)],
+            Arrows3D::update_fields()
+                .with_origins(p.wind_origins.drain(..))
+                .with_vectors(p.wind_vectors.drain(..))
+                .columns_of_unit_batches()?,
+        )?;
+        rec.send_columns(
+            self.reference.clone(),
+            [index(&p.times)],
+            Points3D::update_fields()
+                .with_positions(p.reference.drain(..))
+                .columns_of_unit_batches()?,
+        )?;
+        rec.send_columns(
+            self.trail_head.clone(),
+            [index(&p.times)],
+            LineStrips3D::update_fields()
+                .with_strips(p.trail_heads.drain(..))
+                .columns_of_unit_batches()?,
+        )?;
+        p.times.clear();
+        Ok(())
+    }
+}
+
+/// One vehicle's plotted series: where each goes and the values not yet sent.
+pub(super) struct VehiclePlots {
+    series: Vec<(Series, EntityPath)>,
+    /// Per series, the times and the values (one per line, row after row) not yet sent
+    /// (see [`LIVE_BATCH`](super::LIVE_BATCH)).
+    pending: Vec<(Vec<f64>, Vec<f64>)>,
+    /// Records since the scalars were last sent.
+    pending_records: usize,
+    /// Records to buffer before sending ([`batch_records`](super::batch_records)).
+    batch: usize,
+}
+
+impl VehiclePlots {
+    /// The series of a vehicle with `n_rotors` rotors under `root` (`plots` for vehicle 0,
+    /// `plots/<name>` for a fleet's others), their lines' names, units and colours logged once.
+    pub fn begin(
+        rec: &RecordingStream,
+        n_rotors: usize,
+        root: &str,
+        batch: usize,
+    ) -> ::rerun::RecordingStreamResult<VehiclePlots> {
+        let series: Vec<(Series, EntityPath)> = Series::all(n_rotors)
+            .into_iter()
+            .map(|s| {
+                let path = EntityPath::from(paths::plots_at(root, &s.path));
+                (s, path)
+            })
+            .collect();
+        for (s, path) in &series {
+            let styles: Vec<_> = s.signals.iter().map(|l| l.style()).collect();
+            rec.log_static(
+                path.clone(),
+                &SeriesLines::new()
+                    .with_names(s.signals.iter().map(|l| l.label()))
+                    .with_colors(styles.iter().map(|(color, _)| *color))
+                    .with_widths(styles.iter().map(|(_, width)| *width)),
+            )?;
+        }
+        Ok(VehiclePlots {
+            pending: vec![(Vec::new(), Vec::new()); series.len()],
+            pending_records: 0,
+            batch,
+            series,
+        })
+    }
+
+    /// Buffers the record's values; sends them once `batch` records are waiting.
+    pub fn push(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+        r: &StepRecord,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        for ((series, _), (times, values)) in self.series.iter().zip(&mut self.pending) {
+            times.push(r.t);
+            let value = |line: &Signal| line.value(r).unwrap_or(f64::NAN);
+            values.extend(series.signals.iter().map(value));
+        }
+        self.pending_records += 1;
+        if self.pending_records >= self.batch {
+            self.send(rec, timeline)?;
+        }
+        Ok(())
+    }
+
+    /// Sends every buffered row as one column chunk per series, on `timeline`: a row per
+    /// record, an instance per line.
+    pub fn send(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        for ((series, path), (times, values)) in self.series.iter().zip(&mut self.pending) {
+            if times.is_empty() {
+                continue;
+            }
+            let rows = std::iter::repeat_n(series.signals.len(), times.len());
+            let columns = Scalars::new(values.drain(..)).columns(rows)?;
+            rec.send_columns(path.clone(), [time_column(timeline, times)], columns)?;
+            times.clear();
+        }
+        self.pending_records = 0;
+        Ok(())
+    }
+}
