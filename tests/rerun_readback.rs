@@ -141,6 +141,18 @@ fn python_venv() -> String {
     String::from_utf8_lossy(&setup.stdout).trim().to_owned()
 }
 
+/// `quadlab run SCENARIO --out DIR --rerun save --no-progress`, with `--set` of each of `sets`
+/// (`key=value`).
+fn run_saving(scenario: &Path, dir: &Path, sets: &[String]) -> std::process::Output {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_quadlab"));
+    cmd.arg("run").arg(scenario).arg("--out").arg(dir);
+    cmd.args(["--rerun", "save", "--no-progress"]);
+    for set in sets {
+        cmd.args(["--set", set]);
+    }
+    cmd.output().expect("cannot run quadlab")
+}
+
 fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entities: &[String]) {
     read_back_with(venv, rrd, csv, rate, duration, entities, &[]);
 }
@@ -183,21 +195,14 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_run");
     let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (100.0, 3.0);
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
-        .arg("run")
-        .arg(repo().join("scenarios/gust_hover_fuzzy.toml"))
-        .arg("--out")
-        .arg(&dir)
-        .args([
-            "--rerun",
-            "save",
-            "--set",
-            &format!("duration_s={duration}"),
-            "--set",
-            &format!("rates.log_hz={rate}"),
-        ])
-        .output()
-        .unwrap();
+    let o = run_saving(
+        &repo().join("scenarios/gust_hover_fuzzy.toml"),
+        &dir,
+        &[
+            format!("duration_s={duration}"),
+            format!("rates.log_hz={rate}"),
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut entities = paths::scalar_series();
     entities.extend(
@@ -248,14 +253,7 @@ fn a_third_party_airframe_records_its_visual_mesh_as_an_asset() {
     )
     .unwrap();
     let out = dir.join("run");
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
-        .arg("run")
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .args(["--rerun", "save", "--no-progress"])
-        .output()
-        .unwrap();
+    let o = run_saving(&scenario, &out, &[]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut entities = paths::scalar_series();
     entities.extend([paths::quad_mesh(1), paths::QUAD.to_string()]);
@@ -283,22 +281,14 @@ fn an_articulated_airframe_records_every_link_with_its_own_transform() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("run");
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
-        .arg("run")
-        .arg(repo().join("scenarios/arm_reach_fuzzy.toml"))
-        .arg("--out")
-        .arg(&out)
-        .args([
-            "--set",
-            "duration_s=3.0",
-            "--set",
-            "joint.0.sensor={ position = { noise_std = 0.001 } }",
-            "--rerun",
-            "save",
-            "--no-progress",
-        ])
-        .output()
-        .unwrap();
+    let o = run_saving(
+        &repo().join("scenarios/arm_reach_fuzzy.toml"),
+        &out,
+        &[
+            "duration_s=3.0".to_string(),
+            "joint.0.sensor={ position = { noise_std = 0.001 } }".to_string(),
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut entities = paths::scalar_series();
     // The shoulder's encoder (set above) is plotted beside its truth, one row per record.
@@ -338,16 +328,14 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_platform");
     let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (100.0, 3.0);
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
-        .arg("run")
-        .arg(repo().join("scenarios/platform_landing_fuzzy.toml"))
-        .arg("--out")
-        .arg(&dir)
-        .args(["--rerun", "save", "--no-progress"])
-        .args(["--set", &format!("duration_s={duration}")])
-        .args(["--set", &format!("rates.log_hz={rate}")])
-        .output()
-        .unwrap();
+    let o = run_saving(
+        &repo().join("scenarios/platform_landing_fuzzy.toml"),
+        &dir,
+        &[
+            format!("duration_s={duration}"),
+            format!("rates.log_hz={rate}"),
+        ],
+    );
     // Three seconds into the approach the vehicle has not landed: exit 0 or 3 (criteria).
     assert!(
         matches!(o.status.code(), Some(0 | 3)),
@@ -382,22 +370,14 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_fleet");
     let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (100.0, 2.0);
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
-        .arg("run")
-        .arg(repo().join("scenarios/cooperative_transport_fuzzy.toml"))
-        .arg("--out")
-        .arg(&dir)
-        .args([
-            "--rerun",
-            "save",
-            "--no-progress",
-            "--set",
-            &format!("duration_s={duration}"),
-            "--set",
-            &format!("rates.log_hz={rate}"),
-        ])
-        .output()
-        .unwrap();
+    let o = run_saving(
+        &repo().join("scenarios/cooperative_transport_fuzzy.toml"),
+        &dir,
+        &[
+            format!("duration_s={duration}"),
+            format!("rates.log_hz={rate}"),
+        ],
+    );
     // Two seconds into a twenty-second transport the payload is not at its goal: the flight
     // completes (exit 0) or misses the scenario's criteria (exit 3), both with their files.
     assert!(

@@ -8,14 +8,34 @@
 
 use super::{f3, quat};
 use ::rerun::{
-    EntityPath, RecordingStream, RecordingStreamResult, Scalars, TimeColumn, TimelineName,
-    Transform3D,
+    EntityPath, RecordingStream, RecordingStreamResult, Scalars, SerializedComponentColumn,
+    TimeColumn, TimelineName, Transform3D,
 };
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// The time column of `times` on `timeline`.
 pub(super) fn time_column(timeline: TimelineName, times: &[f64]) -> TimeColumn {
     TimeColumn::new_duration_secs(timeline, times.iter().copied())
+}
+
+/// Sends the `columns` built for the buffered `times` to `path` as one chunk and empties
+/// `times`; nothing at all when no time is buffered.
+pub(super) fn send_at<C>(
+    rec: &RecordingStream,
+    path: &EntityPath,
+    timeline: TimelineName,
+    times: &mut Vec<f64>,
+    columns: impl FnOnce() -> ::rerun::SerializationResult<C>,
+) -> RecordingStreamResult<()>
+where
+    C: IntoIterator<Item = SerializedComponentColumn>,
+{
+    if times.is_empty() {
+        return Ok(());
+    }
+    rec.send_columns(path.clone(), [time_column(timeline, times)], columns()?)?;
+    times.clear();
+    Ok(())
 }
 
 /// An entity's transform (translation and rotation) at each record.
@@ -40,19 +60,12 @@ impl Poses {
         path: &EntityPath,
         timeline: TimelineName,
     ) -> RecordingStreamResult<()> {
-        if self.times.is_empty() {
-            return Ok(());
-        }
-        rec.send_columns(
-            path.clone(),
-            [time_column(timeline, &self.times)],
+        send_at(rec, path, timeline, &mut self.times, || {
             Transform3D::update_fields()
                 .with_many_translation(self.translations.drain(..))
                 .with_many_quaternion(self.rotations.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        self.times.clear();
-        Ok(())
+                .columns_of_unit_batches()
+        })
     }
 }
 
@@ -76,15 +89,8 @@ impl ScalarColumn {
         path: &EntityPath,
         timeline: TimelineName,
     ) -> RecordingStreamResult<()> {
-        if self.times.is_empty() {
-            return Ok(());
-        }
-        rec.send_columns(
-            path.clone(),
-            [time_column(timeline, &self.times)],
-            Scalars::new(self.values.drain(..)).columns_of_unit_batches()?,
-        )?;
-        self.times.clear();
-        Ok(())
+        send_at(rec, path, timeline, &mut self.times, || {
+            Scalars::new(self.values.drain(..)).columns_of_unit_batches()
+        })
     }
 }

@@ -2,7 +2,7 @@
 //! links, thrust and wind arrows, reference point, trail) and its plotted series, buffered and
 //! sent as one column chunk per entity (see [`columns`](super::columns)).
 
-use super::columns::{time_column, Poses};
+use super::columns::{send_at, time_column, Poses};
 use super::series::{Series, Signal};
 use super::{f3, scene, RerunParameters};
 use crate::telemetry::{paths, FlightInfo, StepRecord};
@@ -157,17 +157,11 @@ impl VehicleScene {
         }
         let index = |times: &[f64]| time_column(timeline, times);
         for ((times, vectors), (path, _)) in p.thrusts.iter_mut().zip(&self.thrust) {
-            if times.is_empty() {
-                continue;
-            }
-            rec.send_columns(
-                path.clone(),
-                [index(times)],
+            send_at(rec, path, timeline, times, || {
                 Arrows3D::update_fields()
                     .with_vectors(vectors.drain(..))
-                    .columns_of_unit_batches()?,
-            )?;
-            times.clear();
+                    .columns_of_unit_batches()
+            })?;
         }
         rec.send_columns(
             self.wind.clone(),
@@ -269,13 +263,10 @@ impl VehiclePlots {
         timeline: TimelineName,
     ) -> ::rerun::RecordingStreamResult<()> {
         for ((series, path), (times, values)) in self.series.iter().zip(&mut self.pending) {
-            if times.is_empty() {
-                continue;
-            }
             let rows = std::iter::repeat_n(series.signals.len(), times.len());
-            let columns = Scalars::new(values.drain(..)).columns(rows)?;
-            rec.send_columns(path.clone(), [time_column(timeline, times)], columns)?;
-            times.clear();
+            send_at(rec, path, timeline, times, || {
+                Scalars::new(values.drain(..)).columns(rows)
+            })?;
         }
         self.pending_records = 0;
         Ok(())

@@ -2,7 +2,7 @@
 //! (logged once, moved by their transforms), attachments as line strips coloured by tension
 //! (grey and thin while slack), and swing and tension plots per attachment.
 
-use super::columns::{time_column, Poses, ScalarColumn};
+use super::columns::{send_at, Poses, ScalarColumn};
 use super::{f3, quat};
 use crate::telemetry::{paths, WorldRecord};
 use crate::world::{ShapeSpec, WorldLayout};
@@ -55,20 +55,13 @@ impl Attachment {
     fn send(&mut self, rec: &RecordingStream, timeline: TimelineName) -> RecordingStreamResult<()> {
         self.swings.send(rec, &self.swing, timeline)?;
         self.tensions.send(rec, &self.tension, timeline)?;
-        if self.times.is_empty() {
-            return Ok(());
-        }
-        rec.send_columns(
-            self.line.clone(),
-            [time_column(timeline, &self.times)],
+        send_at(rec, &self.line, timeline, &mut self.times, || {
             LineStrips3D::update_fields()
                 .with_strips(self.strips.drain(..))
                 .with_colors(self.colors.drain(..))
                 .with_radii(self.radii.drain(..))
-                .columns_of_unit_batches()?,
-        )?;
-        self.times.clear();
-        Ok(())
+                .columns_of_unit_batches()
+        })
     }
 }
 
