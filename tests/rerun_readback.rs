@@ -153,6 +153,16 @@ fn run_saving(scenario: &Path, dir: &Path, sets: &[String]) -> std::process::Out
     cmd.output().expect("cannot run quadlab")
 }
 
+/// A flight cut short of its scenario's duration completes (exit 0) or misses the scenario's
+/// criteria (exit 3), both with all their files.
+fn assert_flew_short(o: &std::process::Output) {
+    assert!(
+        matches!(o.status.code(), Some(0 | 3)),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
 fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entities: &[String]) {
     read_back_with(venv, rrd, csv, rate, duration, entities, &[]);
 }
@@ -336,12 +346,8 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
             format!("rates.log_hz={rate}"),
         ],
     );
-    // Three seconds into the approach the vehicle has not landed: exit 0 or 3 (criteria).
-    assert!(
-        matches!(o.status.code(), Some(0 | 3)),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    // Three seconds into the approach the vehicle has not landed.
+    assert_flew_short(&o);
     let platform = paths::obstacle("platform");
     let mut entities = paths::scalar_series();
     entities.extend([paths::QUAD.to_string(), platform.clone()]);
@@ -378,13 +384,8 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
             format!("rates.log_hz={rate}"),
         ],
     );
-    // Two seconds into a twenty-second transport the payload is not at its goal: the flight
-    // completes (exit 0) or misses the scenario's criteria (exit 3), both with their files.
-    assert!(
-        matches!(o.status.code(), Some(0 | 3)),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    // Two seconds into a twenty-second transport the payload is not at its goal.
+    assert_flew_short(&o);
     let names = ["a", "b", "c"];
     let mut entities = Vec::new();
     for (v, name) in names.iter().enumerate() {
