@@ -77,6 +77,7 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
         reference_path: &reference_path,
         ground: true,
         vehicles: &[],
+        attachments: false,
     })
     .unwrap();
     rec.event(1.0, "synthetic event at t = 1 s").unwrap();
@@ -230,14 +231,21 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
     for i in 1..=4 {
         entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
     }
-    let venv = python_venv();
-    read_back(
-        &venv,
+    // A flight without cables or joints gets no tab to plot them in.
+    let views = [
+        "--views",
+        "x vs x_ref,rotor speeds,wind",
+        "--no-views",
+        "swing,tension,joints",
+    ];
+    read_back_with(
+        &python_venv(),
         &dir.join("recording.rrd"),
         &dir.join("timeseries.csv"),
         rate,
         duration,
         &entities,
+        &views.map(String::from),
     );
 }
 
@@ -322,7 +330,12 @@ fn an_articulated_airframe_records_every_link_with_its_own_transform() {
         100.0,
         3.0,
         &entities,
-        &["--moving".to_string(), links.join(",")],
+        &[
+            "--moving".to_string(),
+            links.join(","),
+            "--views=joints".to_string(),
+            "--no-views=swing,tension".to_string(),
+        ],
     );
 }
 
@@ -436,6 +449,7 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
         .args(["--paths", &entities.join(",")])
         .arg("--bodies")
         .arg(dir.join("bodies.csv"))
+        .args(["--views", "swing,tension", "--no-views", "joints"])
         .args(["--blueprint-vehicles", &names.join(",")]);
     for o in &others {
         cmd.args(["--vehicle", o]);

@@ -38,6 +38,7 @@ fn absent_viewer_is_left_out_and_the_file_is_still_written() {
         reference_path: &[],
         ground: false,
         vehicles: &[],
+        attachments: false,
     })
     .unwrap();
     for t in synthetic_flight::times(100.0, 1.0) {
@@ -68,6 +69,7 @@ fn off_and_empty_record_nothing() {
             reference_path: &[],
             ground: true,
             vehicles: &[],
+            attachments: false,
         })
         .unwrap();
         rec.record(&synthetic_flight::record(0.0)).unwrap();

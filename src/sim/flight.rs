@@ -150,6 +150,7 @@ pub(super) fn begin_recorders(
             reference_path: &reference_path,
             ground: setup.ground != GroundPolicy::None,
             vehicles: &names,
+            attachments: !setup.world.attachments.is_empty(),
         };
         for r in recorders.iter_mut() {
             r.begin_vehicle(v, setup.vehicle_name(v), &info)?;

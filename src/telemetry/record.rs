@@ -62,6 +62,10 @@ pub struct FlightInfo<'a> {
     /// same list for each vehicle's `begin_vehicle`, so a recorder can lay out a view per
     /// vehicle from the first call); empty or one name: a single vehicle.
     pub vehicles: &'a [String],
+    /// Whether the world holds attachments (ropes, rods, chains), whose swing and tension a
+    /// recorder may plot: known here, before [`Recorder::begin_world`], so a recorder can lay
+    /// out its views once, at `begin`.
+    pub attachments: bool,
 }
 
 /// The world besides the vehicle at one logged instant, borrowed from buffers the tick keeps

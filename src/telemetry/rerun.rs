@@ -251,7 +251,11 @@ impl Recorder for RerunRecorder {
         }
         let rec = RecordingStreamBuilder::new(APPLICATION_ID)
             .recording_name(info.name)
-            .with_default_blueprint(blueprint::layout(info.vehicles))
+            .with_default_blueprint(blueprint::layout(
+                info.vehicles,
+                info.attachments,
+                !info.airframe.articulation.links.is_empty(),
+            ))
             .set_sinks(sinks)
             .map_err(sdk_err)?;
         rec.set_log_time_enabled(false);

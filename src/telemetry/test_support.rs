@@ -63,6 +63,7 @@ pub(crate) fn flight_info(airframe: &AirframeModel) -> FlightInfo<'_> {
         reference_path: &[],
         ground: false,
         vehicles: &[],
+        attachments: false,
     }
 }
 

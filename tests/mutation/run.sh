@@ -83,9 +83,16 @@ batch)
     FILES=(src/sim/batch.rs src/world/solver_passes.rs)
     TESTS=(--lib --test batch_flights)
     ;;
+recording)
+    # What a rerun recording holds: each plotted line and 3D value, read back with rerun's own
+    # Python reader and compared with the flight's CSVs.
+    FILES=(src/telemetry/rerun/columns.rs src/telemetry/rerun/series.rs
+        src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs)
+    TESTS=(--lib --test rerun_readback)
+    ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
-        "(wind sensors metrics reference actuation plant control sim batch)" >&2
+        "(wind sensors metrics reference actuation plant control sim batch recording)" >&2
     exit 2
     ;;
 esac

@@ -34,6 +34,7 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
    row at each step it is attached, the plotted values equal to the CSV's.
 10. Every entity in --sliding (optional) has a Transform3D translation at every logged step,
    and not the same one throughout (a moving obstacle).
+11. The blueprint has a view named each of --views and none named one of --no-views.
 
 Uses `rerun.server.Server` + the catalog dataframe reader (rerun-sdk[datafusion]) and
 `rerun.experimental.RrdReader` for the blueprint listing. Set up the environment with
@@ -319,6 +320,21 @@ def flat(v) -> list:
     return [v]
 
 
+def check_views(rrd: Path, bp, wanted: list[str], unwanted: list[str]) -> None:
+    """Check 11: the blueprint has a view of each name in `wanted` and none of `unwanted` (a
+    flight without cables gets no swing or tension tab)."""
+    items = blueprint_items(rrd, bp)
+    names = set()
+    for entity, item in items.items():
+        if entity.startswith("view/") and entity.count("/") == 1:
+            names.update(x for x in flat(item.get("display_name")) if isinstance(x, str))
+    missing = [n for n in wanted if n not in names]
+    extra = [n for n in unwanted if n in names]
+    if missing or extra:
+        fail(f"blueprint views {sorted(names)}: missing {missing}, not wanted {extra}")
+    ok(f"blueprint: views {wanted or '-'} present, {unwanted or '-'} absent")
+
+
 def check_blueprint(rrd: Path, bp, vehicles: list[str]) -> None:
     """Check 8: a tab per vehicle holding only that vehicle's time-series views, and a 3D view
     of /world."""
@@ -389,6 +405,10 @@ def main() -> None:
                     help="bodies.csv of the flight: its bodies and cables (check 9)")
     ap.add_argument("--sliding", default="",
                     help="comma-separated entities whose translation must change (check 10)")
+    ap.add_argument("--views", default="",
+                    help="comma-separated view names the blueprint must have (check 11)")
+    ap.add_argument("--no-views", default="",
+                    help="comma-separated view names the blueprint must not have (check 11)")
     ap.add_argument("--blueprint-vehicles", default="",
                     help="comma-separated vehicle names, in index order, each needing its own tab")
     args = ap.parse_args()
@@ -442,6 +462,9 @@ def main() -> None:
     if not bps:
         fail(f"no blueprint for application {APPLICATION_ID!r} in {args.rrd}")
     ok(f"blueprint for {APPLICATION_ID!r} travels in the recording")
+    split = lambda v: [n.strip() for n in v.split(",") if n.strip()]
+    if args.views or args.no_views:
+        check_views(args.rrd, bps[0], split(args.views), split(args.no_views))
     names = [n.strip() for n in args.blueprint_vehicles.split(",") if n.strip()]
     if names:
         if len(bps) != 1:

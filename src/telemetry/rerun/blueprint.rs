@@ -70,13 +70,16 @@ fn vehicle_tabs(root: &str) -> Vec<ContainerLike> {
 }
 
 /// The layout for a flight of the vehicles named `vehicles` (index order; none or one: a
-/// single vehicle).
+/// single vehicle), with plots of the world's cables if it has `attachments` and of vehicle
+/// 0's joints if it has `joints` (a tab nothing is plotted in is clutter, and six entities of
+/// a recording's blueprint).
 ///
 /// One vehicle: its tabs of plots, then swing, tension and joints. A fleet: one tab per
 /// vehicle, named after it and holding that vehicle's own tabs (vehicle 0's with its joints),
 /// then the world's swing and tension; the 3D view shows every vehicle, since each one's
 /// entities are below [`paths::WORLD`].
-pub(super) fn layout(vehicles: &[String]) -> Blueprint {
+pub(super) fn layout(vehicles: &[String], attachments: bool, joints: bool) -> Blueprint {
+    let joints_tab = || group_plot("joints", paths::PLOTS_JOINTS);
     let mut plots = Vec::new();
     if vehicles.len() <= 1 {
         plots.extend(vehicle_tabs(paths::PLOTS));
@@ -87,16 +90,18 @@ pub(super) fn layout(vehicles: &[String]) -> Blueprint {
                 _ => paths::vehicle_plots(name),
             };
             let mut tabs = vehicle_tabs(&root);
-            if v == 0 {
-                tabs.push(group_plot("joints", paths::PLOTS_JOINTS));
+            if v == 0 && joints {
+                tabs.push(joints_tab());
             }
             plots.push(Tabs::new(tabs).with_name(name.clone()).into());
         }
     }
-    plots.push(group_plot("swing", paths::PLOTS_SWING));
-    plots.push(group_plot("tension", paths::PLOTS_TENSION));
-    if vehicles.len() <= 1 {
-        plots.push(group_plot("joints", paths::PLOTS_JOINTS));
+    if attachments {
+        plots.push(group_plot("swing", paths::PLOTS_SWING));
+        plots.push(group_plot("tension", paths::PLOTS_TENSION));
+    }
+    if vehicles.len() <= 1 && joints {
+        plots.push(joints_tab());
     }
     let plots = Tabs::new(plots).with_name("plots");
 
