@@ -16,7 +16,9 @@
 mod synthetic_flight;
 
 use quadlab::outcome::Outcome;
-use quadlab::telemetry::{paths, FlightInfo, Recorder, RerunMode, RerunRecorder, StepRecord};
+use quadlab::telemetry::{
+    paths, FlightInfo, Recorder, RerunMode, RerunParameters, RerunRecorder, StepRecord,
+};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -231,12 +233,14 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
     for i in 1..=4 {
         entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
     }
-    // A flight without cables or joints gets no tab to plot them in.
-    let views = [
-        "--views",
-        "x vs x_ref,rotor speeds,wind",
-        "--no-views",
-        "swing,tension,joints",
+    // A flight without cables or joints gets no tab to plot them in; its trail and thrust
+    // arrows are drawn from its positions and thrusts as the recorder's parameters say.
+    let drawn = RerunParameters::default();
+    let checks = [
+        "--views=x vs x_ref,rotor speeds,wind".to_string(),
+        "--no-views=swing,tension,joints".to_string(),
+        format!("--trail-segment={}", drawn.trail_segment_len),
+        format!("--thrust-scale={}", drawn.thrust_scale_m_per_n),
     ];
     read_back_with(
         &python_venv(),
@@ -245,7 +249,7 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
         rate,
         duration,
         &entities,
-        &views.map(String::from),
+        &checks,
     );
 }
 

@@ -35,6 +35,9 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
 10. Every entity in --sliding (optional) has a Transform3D translation at every logged step,
    and not the same one throughout (a moving obstacle).
 11. The blueprint has a view named each of --views and none named one of --no-views.
+12. With --trail-segment L: vehicle 0's trail is segments of L steps through the CSV's
+   positions plus the head through the rest, and each rotor's thrust arrow is --thrust-scale
+   m per newton of the CSV's thrustN long.
 
 Uses `rerun.server.Server` + the catalog dataframe reader (rerun-sdk[datafusion]) and
 `rerun.experimental.RrdReader` for the blueprint listing. Set up the environment with
@@ -277,6 +280,49 @@ def check_bodies(ds, csv_path: Path, expected_rows: int, rtol: float) -> None:
        f"over {len(rows)} times")
 
 
+def check_scene(ds, present: set[str], csv_path: Path, world: str, segment_len: int,
+                thrust_scale: float) -> None:
+    """Check 12: the trail is cut into segments of `segment_len` + 1 points, segment k drawn
+    through the positions of records k·L … (k+1)·L and the head at the last record through the
+    rest; each rotor's thrust arrow (`thrustN` columns) is `thrust_scale` m per newton long."""
+    cols, rows = read_csv(csv_path)
+    n = len(rows)
+    pos = [[r[k] for k in "xyz"] for r in rows]
+    segments = (n - 1) // segment_len
+
+    def points_close(got, want) -> bool:
+        return len(got) == len(want) and all(
+            all(close(float(a), b, 1e-6) for a, b in zip(p, q)) for p, q in zip(got, want))
+
+    for k in range(segments + 1):
+        entity = f"{world}/trail/s{k:05d}"
+        if k == segments:
+            if entity in present:
+                fail(f"{entity}: a segment beyond the {segments} the flight finished")
+            break
+        strips = [first(v) for v in rows_of(ds, entity, "LineStrips3D:strips").values()]
+        want = pos[k * segment_len:(k + 1) * segment_len + 1]
+        if len(strips) != 1 or not points_close(strips[0], want):
+            fail(f"{entity}: {len(strips)} strips, points {strips[:1]} (want {len(want)} "
+                 f"positions from record {k * segment_len})")
+    heads = rows_of(ds, f"{world}/trail/head", "LineStrips3D:strips")
+    last = heads[max(heads)]
+    if not points_close(first(last), pos[segments * segment_len:]):
+        fail(f"{world}/trail/head at the end: {first(last)}, want positions from record "
+             f"{segments * segment_len} on")
+    thrusts = [c for c in cols if re.fullmatch(r"thrust\d+", c)]
+    for c in thrusts:
+        entity = f"{world}/quad/rotor_{c[len('thrust'):]}/thrust"
+        by_t = rows_of(ds, entity, "Arrows3D:vectors")
+        for r in rows:
+            v = first(at_time(by_t, r["t"]))
+            length = math.sqrt(sum(float(a) ** 2 for a in v)) if v is not None else None
+            if length is None or not close(length, r[c] * thrust_scale, 1e-5):
+                fail(f"{entity} at t = {r['t']!r}: {length} m long, csv {c} = {r[c]} N")
+    ok(f"{world}/trail: {segments} segments of {segment_len} steps and the head through every "
+       f"position; {len(thrusts)} thrust arrows {thrust_scale} m/N long at all {n} times")
+
+
 def check_sliding(ds, entity: str, expected_rows: int) -> None:
     """Check 10: `entity` has a Transform3D translation at every logged step, and not the same
     one throughout (a moving obstacle)."""
@@ -405,6 +451,11 @@ def main() -> None:
                     help="bodies.csv of the flight: its bodies and cables (check 9)")
     ap.add_argument("--sliding", default="",
                     help="comma-separated entities whose translation must change (check 10)")
+    ap.add_argument("--trail-segment", type=int, default=0,
+                    help="points per finished trail segment, to check the trail and thrust arrows "
+                    "of vehicle 0 against CSV (check 12)")
+    ap.add_argument("--thrust-scale", type=float, default=0.05,
+                    help="thrust arrow length per newton, m/N (check 12)")
     ap.add_argument("--views", default="",
                     help="comma-separated view names the blueprint must have (check 11)")
     ap.add_argument("--no-views", default="",
@@ -452,6 +503,8 @@ def main() -> None:
                 fail(f"{p}: its transform never turns (at most {turn:.2e} rad)")
             ok(f"{p}: {len(qs)} transforms, turning up to {turn:.3f} rad from the first")
 
+        if args.trail_segment > 0:
+            check_scene(ds, present, args.csv, "world", args.trail_segment, args.thrust_scale)
         if args.bodies is not None:
             check_bodies(ds, args.bodies, expected_rows, args.rtol)
         for p in [m.strip().strip("/") for m in args.sliding.split(",") if m.strip()]:
