@@ -379,6 +379,46 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
     );
 }
 
+/// A payload on a cable, dropped at 1 s (`[[release]]`): the payload is drawn where
+/// `bodies.csv` has it at every step, the cable's line, swing and tension are recorded while it
+/// holds, and its line is cleared once, when it lets go.
+#[test]
+fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
+    if skip_python() {
+        return;
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_drop");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (rate, duration) = (100.0, 2.0);
+    let o = run_saving(
+        &repo().join("scenarios/payload_hover_fuzzy.toml"),
+        &dir,
+        &[
+            format!("duration_s={duration}"),
+            format!("rates.log_hz={rate}"),
+            r#"release=[{ attachment = "cable", at_s = 1.0 }]"#.to_string(),
+        ],
+    );
+    assert_flew_short(&o);
+    // The cable's swing and tension end at the release: --bodies checks them, not as series
+    // of one row per step.
+    let mut entities = paths::scalar_series();
+    entities.extend([paths::body("payload"), paths::attachment("cable")]);
+    read_back_with(
+        &python_venv(),
+        &dir.join("recording.rrd"),
+        &dir.join("timeseries.csv"),
+        rate,
+        duration,
+        &entities,
+        &[
+            "--bodies".to_string(),
+            dir.join("bodies.csv").display().to_string(),
+            "--views=swing,tension".to_string(),
+        ],
+    );
+}
+
 /// A fleet recording: each of `cooperative_transport_fuzzy`'s three vehicles (a, b, c) has its
 /// body, trail, reference path and point, and every plotted series under its own roots
 /// (vehicle 0 under `world` and `plots` as a single vehicle is, b and c under `world/<name>`

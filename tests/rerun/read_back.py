@@ -31,7 +31,8 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
    control series; and one 3D view of /world, which holds every vehicle.
 9. With --bodies CSV (a flight's bodies.csv): every body is drawn at the CSV's position and
    attitude at every logged step, and every cable's tension and swing plots and line have a
-   row at each step it is attached, the plotted values equal to the CSV's.
+   row at each step it is attached, the plotted values equal to the CSV's; a released cable's
+   line is cleared once, at the first step it is released.
 10. Every entity in --sliding (optional) has a Transform3D translation at every logged step,
    and not the same one throughout (a moving obstacle).
 11. The blueprint has a view named each of --views and none named one of --no-views.
@@ -238,10 +239,24 @@ def at_time(by_t: dict[int, object], t: float):
     return next((by_t[k] for k in (t_ns, t_ns - 1, t_ns + 1) if k in by_t), None)
 
 
-def check_bodies(ds, csv_path: Path, expected_rows: int, rtol: float) -> None:
+def clears(rrd: Path, entity: str) -> list[int]:
+    """The sim_time (ns) of every `Clear` logged on `entity`, from the raw chunks (the
+    dataframe reader does not show clears as a column)."""
+    times = []
+    for chunk in rr.experimental.RrdReader(rrd).stream():
+        if chunk.entity_path.strip("/") != entity:
+            continue
+        batch = chunk.to_record_batch()
+        if any("Clear" in n for n in batch.schema.names):
+            times += [int(t.value) for t in batch.column(TIMELINE).to_pandas()]
+    return times
+
+
+def check_bodies(ds, rrd: Path, csv_path: Path, expected_rows: int, rtol: float) -> None:
     """Check 9: each body of bodies.csv (`<body>.x` …) is drawn at its position and attitude
     at every logged step (f32 in rerun: rtol 1e-6), and each cable (`<cable>.tension_n` …)
-    plots its tension and swing at every step it is attached, equal to the CSV."""
+    plots its tension and swing at every step it is attached, equal to the CSV; a released
+    cable's line is cleared once, at the first step it is released."""
     cols, rows = read_csv(csv_path)
     bodies = [c[:-2] for c in cols if c.endswith(".x") and f"{c[:-2]}.qw" in cols]
     cables = [c[: -len(".tension_n")] for c in cols if c.endswith(".tension_n")]
@@ -273,9 +288,16 @@ def check_bodies(ds, csv_path: Path, expected_rows: int, rtol: float) -> None:
                 v = first(at_time(by_t, r["t"]))
                 if v is None or not close(float(v), r[f"{c}.{key}"], rtol):
                     fail(f"{plot} at t = {r['t']!r}: {v}, bodies.csv {r[f'{c}.{key}']}")
-        line = rows_of(ds, f"world/attachments/{c}", "LineStrips3D:strips")
+        # A clear reads back as an empty batch at its time: count the lines drawn.
+        line = [v for v in rows_of(ds, f"world/attachments/{c}", "LineStrips3D:strips").values()
+                if first(v) is not None]
         if len(line) != len(attached):
             fail(f"world/attachments/{c}: {len(line)} lines, {len(attached)} attached records")
+        released = [r["t"] for r in rows if r[f"{c}.released"] != 0]
+        cleared = clears(rrd, f"world/attachments/{c}")
+        want = [round(released[0] * 1e9)] if released else []
+        if len(cleared) != len(want) or any(abs(a - b) > 1 for a, b in zip(cleared, want)):
+            fail(f"world/attachments/{c}: cleared at {cleared} ns, released from {want} ns")
     ok(f"{len(bodies)} bodies drawn and {len(cables)} cables plotted as {csv_path.name} says, "
        f"over {len(rows)} times")
 
@@ -506,7 +528,7 @@ def main() -> None:
         if args.trail_segment > 0:
             check_scene(ds, present, args.csv, "world", args.trail_segment, args.thrust_scale)
         if args.bodies is not None:
-            check_bodies(ds, args.bodies, expected_rows, args.rtol)
+            check_bodies(ds, args.rrd, args.bodies, expected_rows, args.rtol)
         for p in [m.strip().strip("/") for m in args.sliding.split(",") if m.strip()]:
             check_sliding(ds, p, expected_rows)
 
