@@ -236,11 +236,15 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
     // A flight without cables or joints gets no tab to plot them in; its trail and thrust
     // arrows are drawn from its positions and thrusts as the recorder's parameters say.
     let drawn = RerunParameters::default();
+    // 301 records go to the file in one batch: one chunk per moving entity.
+    let mut batched = paths::scalar_series();
+    batched.extend([paths::QUAD, paths::TRAIL_HEAD].map(String::from));
     let checks = [
         "--views=x vs x_ref,rotor speeds,wind".to_string(),
         "--no-views=swing,tension,joints".to_string(),
         format!("--trail-segment={}", drawn.trail_segment_len),
         format!("--thrust-scale={}", drawn.thrust_scale_m_per_n),
+        format!("--chunks=1:{}", batched.join(",")),
     ];
     read_back_with(
         &python_venv(),
@@ -381,7 +385,8 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
 
 /// A payload on a cable, dropped at 1 s (`[[release]]`): the payload is drawn where
 /// `bodies.csv` has it at every step, the cable's line, swing and tension are recorded while it
-/// holds, and its line is cleared once, when it lets go.
+/// holds, and its line is cleared once, when it lets go. Logged at 1 kHz for 1.2 s, its 1201
+/// records go to the file in two equal batches: two chunks per moving entity.
 #[test]
 fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     if skip_python() {
@@ -389,7 +394,7 @@ fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_drop");
     let _ = std::fs::remove_dir_all(&dir);
-    let (rate, duration) = (100.0, 2.0);
+    let (rate, duration) = (1000.0, 1.2);
     let o = run_saving(
         &repo().join("scenarios/payload_hover_fuzzy.toml"),
         &dir,
@@ -404,6 +409,8 @@ fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     // of one row per step.
     let mut entities = paths::scalar_series();
     entities.extend([paths::body("payload"), paths::attachment("cable")]);
+    let mut batched = paths::scalar_series();
+    batched.extend([paths::QUAD.to_string(), paths::body("payload")]);
     read_back_with(
         &python_venv(),
         &dir.join("recording.rrd"),
@@ -415,6 +422,7 @@ fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
             "--bodies".to_string(),
             dir.join("bodies.csv").display().to_string(),
             "--views=swing,tension".to_string(),
+            format!("--chunks=2:{}", batched.join(",")),
         ],
     );
 }

@@ -370,7 +370,8 @@ impl Recorder for RerunRecorder {
         let Some(f) = self.flight()? else {
             return Ok(());
         };
-        f.send_scalars().map_err(sdk_err)?;
+        // No need to send the buffered columns first: they carry their own times, and an
+        // event sent them once per entity (a payload's release added a chunk to each).
         f.rec.set_duration_secs(f.timeline, t);
         f.rec
             .log(f.events.clone(), &TextLog::new(text).with_level("INFO"))

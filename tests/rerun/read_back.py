@@ -39,6 +39,7 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
 12. With --trail-segment L: vehicle 0's trail is segments of L steps through the CSV's
    positions plus the head through the rest, and each rotor's thrust arrow is --thrust-scale
    m per newton of the CSV's thrustN long.
+13. With --chunks K:E1,E2,…: each entity holds exactly K chunks on sim_time (the file batches).
 
 Uses `rerun.server.Server` + the catalog dataframe reader (rerun-sdk[datafusion]) and
 `rerun.experimental.RrdReader` for the blueprint listing. Set up the environment with
@@ -345,6 +346,21 @@ def check_scene(ds, present: set[str], csv_path: Path, world: str, segment_len: 
        f"position; {len(thrusts)} thrust arrows {thrust_scale} m/N long at all {n} times")
 
 
+def check_chunks(rrd: Path, entities: list[str], k: int) -> None:
+    """Check 13: each of `entities` holds exactly `k` chunks on sim_time: a file-only recording
+    sends its buffered columns in equal parts of at most 1000 records, not a chunk per record
+    nor all at the end (src/telemetry/rerun.rs, batch_records)."""
+    counts = {e: 0 for e in entities}
+    for chunk in rr.experimental.RrdReader(rrd).stream():
+        e = chunk.entity_path.strip("/")
+        if e in counts and TIMELINE in chunk.to_record_batch().schema.names:
+            counts[e] += 1
+    wrong = {e: n for e, n in counts.items() if n != k}
+    if wrong:
+        fail(f"chunks on {TIMELINE}, expected {k} each: {wrong}")
+    ok(f"{len(entities)} entities, {k} chunk(s) each on {TIMELINE}")
+
+
 def check_sliding(ds, entity: str, expected_rows: int) -> None:
     """Check 10: `entity` has a Transform3D translation at every logged step, and not the same
     one throughout (a moving obstacle)."""
@@ -478,6 +494,8 @@ def main() -> None:
                     "of vehicle 0 against CSV (check 12)")
     ap.add_argument("--thrust-scale", type=float, default=0.05,
                     help="thrust arrow length per newton, m/N (check 12)")
+    ap.add_argument("--chunks", default="",
+                    help="K:ENTITY,ENTITY,... — each holds exactly K chunks on sim_time (check 13)")
     ap.add_argument("--views", default="",
                     help="comma-separated view names the blueprint must have (check 11)")
     ap.add_argument("--no-views", default="",
@@ -525,6 +543,10 @@ def main() -> None:
                 fail(f"{p}: its transform never turns (at most {turn:.2e} rad)")
             ok(f"{p}: {len(qs)} transforms, turning up to {turn:.3f} rad from the first")
 
+        if args.chunks:
+            k, _, listed = args.chunks.partition(":")
+            check_chunks(args.rrd, [e.strip().strip("/") for e in listed.split(",") if e.strip()],
+                         int(k))
         if args.trail_segment > 0:
             check_scene(ds, present, args.csv, "world", args.trail_segment, args.thrust_scale)
         if args.bodies is not None:
