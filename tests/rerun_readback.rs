@@ -156,14 +156,24 @@ fn run_saving(scenario: &Path, dir: &Path, sets: &[String]) -> std::process::Out
     cmd.output().expect("cannot run quadlab")
 }
 
-/// A flight cut short of its scenario's duration completes (exit 0) or misses the scenario's
-/// criteria (exit 3), both with all their files.
-fn assert_flew_short(o: &std::process::Output) {
+/// `scenario` flown for `duration` s logged at `rate` Hz (and `sets`), saved to a fresh
+/// `<target tmp>/<dir>`, which it returns. Cut short of its scenario's duration, a flight
+/// completes (exit 0) or misses the scenario's criteria (exit 3), both with all their files.
+fn fly_short(scenario: &str, dir: &str, rate: f64, duration: f64, sets: &[&str]) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut all = vec![
+        format!("duration_s={duration}"),
+        format!("rates.log_hz={rate}"),
+    ];
+    all.extend(sets.iter().map(|s| s.to_string()));
+    let o = run_saving(&repo().join("scenarios").join(scenario), &dir, &all);
     assert!(
         matches!(o.status.code(), Some(0 | 3)),
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
+    dir
 }
 
 fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entities: &[String]) {
@@ -356,19 +366,15 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
     if skip_python() {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_platform");
-    let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (100.0, 3.0);
-    let o = run_saving(
-        &repo().join("scenarios/platform_landing_fuzzy.toml"),
-        &dir,
-        &[
-            format!("duration_s={duration}"),
-            format!("rates.log_hz={rate}"),
-        ],
-    );
     // Three seconds into the approach the vehicle has not landed.
-    assert_flew_short(&o);
+    let dir = fly_short(
+        "platform_landing_fuzzy.toml",
+        "rerun_readback_platform",
+        rate,
+        duration,
+        &[],
+    );
     let platform = paths::obstacle("platform");
     let mut entities = paths::scalar_series();
     entities.extend([paths::QUAD.to_string(), platform.clone()]);
@@ -392,19 +398,14 @@ fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     if skip_python() {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_drop");
-    let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (1000.0, 1.2);
-    let o = run_saving(
-        &repo().join("scenarios/payload_hover_fuzzy.toml"),
-        &dir,
-        &[
-            format!("duration_s={duration}"),
-            format!("rates.log_hz={rate}"),
-            r#"release=[{ attachment = "cable", at_s = 1.0 }]"#.to_string(),
-        ],
+    let dir = fly_short(
+        "payload_hover_fuzzy.toml",
+        "rerun_readback_drop",
+        rate,
+        duration,
+        &[r#"release=[{ attachment = "cable", at_s = 1.0 }]"#],
     );
-    assert_flew_short(&o);
     // The cable's swing and tension end at the release: --bodies checks them, not as series
     // of one row per step.
     let mut entities = paths::scalar_series();
@@ -438,19 +439,15 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
     if skip_python() {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("rerun_readback_fleet");
-    let _ = std::fs::remove_dir_all(&dir);
     let (rate, duration) = (100.0, 2.0);
-    let o = run_saving(
-        &repo().join("scenarios/cooperative_transport_fuzzy.toml"),
-        &dir,
-        &[
-            format!("duration_s={duration}"),
-            format!("rates.log_hz={rate}"),
-        ],
-    );
     // Two seconds into a twenty-second transport the payload is not at its goal.
-    assert_flew_short(&o);
+    let dir = fly_short(
+        "cooperative_transport_fuzzy.toml",
+        "rerun_readback_fleet",
+        rate,
+        duration,
+        &[],
+    );
     let names = ["a", "b", "c"];
     let mut entities = Vec::new();
     for (v, name) in names.iter().enumerate() {
