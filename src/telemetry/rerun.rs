@@ -145,6 +145,11 @@ struct Flight {
     /// Per moving joint of vehicle 0, where its sensed position is plotted (logged only for
     /// the joints a scenario declares a sensor for).
     joint_sensed: Vec<SensedJoint>,
+    /// Records to buffer before everything buffered is sent ([`batch_records`]).
+    batch: usize,
+    /// Vehicle 0's records buffered since the last send: one count for every vehicle and the
+    /// world, which are recorded at the same instants.
+    pending_records: usize,
 }
 
 /// Where a joint's sensed position is plotted, and the readings not yet sent.
@@ -265,19 +270,20 @@ impl Recorder for RerunRecorder {
 
         scene::log_static(&rec, info, &self.params).map_err(sdk_err)?;
         let n = info.airframe.rotors.len();
-        let batch = batch_records(&self.live, expected_records(info));
-        let plots = VehiclePlots::begin(&rec, n, paths::PLOTS, batch).map_err(sdk_err)?;
+        let plots = VehiclePlots::begin(&rec, n, paths::PLOTS).map_err(sdk_err)?;
         let seg = self.params.trail_segment_len.max(2);
         self.params.trail_segment_len = seg;
         let flight = Flight {
             timeline,
-            scene: VehicleScene::new(info, paths::WORLD, seg, batch),
+            scene: VehicleScene::new(info, paths::WORLD, seg),
             plots,
             others: Vec::new(),
             events: paths::EVENTS.into(),
             in_contact: None,
             last_t: 0.0,
             world: None,
+            batch: batch_records(&self.live, expected_records(info)),
+            pending_records: 0,
             joint_sensed: info
                 .airframe
                 .articulation
@@ -317,7 +323,6 @@ impl Recorder for RerunRecorder {
             return self.begin(info);
         }
         let params = self.params.clone();
-        let batch = batch_records(&self.live, expected_records(info));
         let Some(f) = self.flight()? else {
             return Ok(());
         };
@@ -327,14 +332,13 @@ impl Recorder for RerunRecorder {
             &f.rec,
             info.airframe.rotors.len(),
             &paths::vehicle_plots(name),
-            batch,
         )
         .map_err(sdk_err)?;
         if f.others.len() < vehicle {
             f.others.resize_with(vehicle, || None);
         }
         f.others[vehicle - 1] = Some((
-            VehicleScene::new(info, &root, params.trail_segment_len, batch),
+            VehicleScene::new(info, &root, params.trail_segment_len),
             plots,
         ));
         Ok(())
@@ -352,10 +356,9 @@ impl Recorder for RerunRecorder {
             return Ok(());
         };
         f.rec.set_duration_secs(f.timeline, r.t);
-        scene
-            .step(&f.rec, f.timeline, r, &params)
-            .map_err(sdk_err)?;
-        plots.push(&f.rec, f.timeline, r).map_err(sdk_err)
+        scene.step(&f.rec, r, &params).map_err(sdk_err)?;
+        plots.push(r);
+        Ok(())
     }
 
     fn record(&mut self, r: &StepRecord) -> Result<(), TelemetryError> {
@@ -382,8 +385,8 @@ impl Recorder for RerunRecorder {
         let Some(f) = self.flight()? else {
             return Ok(());
         };
-        let (gravity, batch) = (crate::STANDARD_GRAVITY, f.scene.batch);
-        f.world = Some(world::WorldScene::begin(&f.rec, layout, gravity, batch).map_err(sdk_err)?);
+        let gravity = crate::STANDARD_GRAVITY;
+        f.world = Some(world::WorldScene::begin(&f.rec, layout, gravity).map_err(sdk_err)?);
         Ok(())
     }
 
@@ -397,7 +400,7 @@ impl Recorder for RerunRecorder {
             poses.push(r.t, &x.translation.vector, &x.rotation);
         }
         match &mut f.world {
-            Some(w) => w.record(&f.rec, f.timeline, r).map_err(sdk_err),
+            Some(w) => w.record(&f.rec, r).map_err(sdk_err),
             None => Ok(()),
         }
     }
@@ -424,7 +427,7 @@ impl Recorder for RerunRecorder {
         } else {
             "ERROR"
         };
-        f.send_scalars().map_err(sdk_err)?;
+        f.send_buffered().map_err(sdk_err)?;
         f.rec.set_duration_secs(f.timeline, t);
         f.rec
             .log(
@@ -488,7 +491,8 @@ fn batch_records(live: &[RerunMode], expected: usize) -> usize {
 
 impl Flight {
     /// Sends every vehicle's and the world's buffered values.
-    fn send_scalars(&mut self) -> ::rerun::RecordingStreamResult<()> {
+    fn send_buffered(&mut self) -> ::rerun::RecordingStreamResult<()> {
+        self.pending_records = 0;
         self.plots.send(&self.rec, self.timeline)?;
         self.scene.send(&self.rec, self.timeline)?;
         for (scene, plots) in self.others.iter_mut().flatten() {
@@ -509,12 +513,18 @@ impl Flight {
         r: &StepRecord,
         params: &RerunParameters,
     ) -> ::rerun::RecordingStreamResult<()> {
+        // A full batch goes out when vehicle 0's next record comes, so that every vehicle's
+        // and the world's records of the batch's last instant are in it.
+        if self.pending_records >= self.batch {
+            self.send_buffered()?;
+        }
+        self.pending_records += 1;
         let rec = &self.rec;
         rec.set_duration_secs(self.timeline, r.t);
         self.last_t = r.t;
 
-        self.scene.step(rec, self.timeline, r, params)?;
-        self.plots.push(rec, self.timeline, r)?;
+        self.scene.step(rec, r, params)?;
+        self.plots.push(r);
         for j in &r.sensed.joints {
             if let Some(sensed) = self.joint_sensed.get_mut(j.joint) {
                 if !sensed.styled {

@@ -15,8 +15,8 @@ use nalgebra::Vector3;
 /// One vehicle's moving 3D entities: body transform, thrust arrows, wind arrow, reference
 /// point, trail.
 ///
-/// Their per-record values are buffered and sent as one column chunk per entity every
-/// `batch` records, like the scalars: logged row by row they were seven SDK rows a
+/// Their per-record values are buffered and sent as one column chunk per entity whenever the
+/// recorder sends its batch, like the scalars: logged row by row they were seven SDK rows a
 /// record (a transform, four arrows, the wind, the reference point) plus the trail head, and
 /// most of a saved recording's cost.
 pub(super) struct VehicleScene {
@@ -33,8 +33,6 @@ pub(super) struct VehicleScene {
     /// An articulated airframe's moving links (`world/quad/links/<link>`), by link index,
     /// and their transforms relative to the body (from the world records).
     pub links: Vec<(EntityPath, Poses)>,
-    /// Records to buffer before sending ([`batch_records`](super::batch_records)).
-    pub batch: usize,
     /// What has been recorded since the last [`VehicleScene::send`].
     pending: PendingScene,
 }
@@ -53,12 +51,7 @@ struct PendingScene {
 
 impl VehicleScene {
     /// The entities of the vehicle `info` describes, under `root`.
-    pub fn new(
-        info: &FlightInfo<'_>,
-        root: &str,
-        segment_len: usize,
-        batch: usize,
-    ) -> VehicleScene {
+    pub fn new(info: &FlightInfo<'_>, root: &str, segment_len: usize) -> VehicleScene {
         let at = |p: &str| EntityPath::from(paths::at(root, p));
         let n_rotors = info.airframe.rotors.len();
         VehicleScene {
@@ -75,7 +68,6 @@ impl VehicleScene {
             trail_head: at(paths::TRAIL_HEAD),
             trail: Vec::with_capacity(segment_len + 1),
             trail_segment: 0,
-            batch,
             links: info
                 .airframe
                 .articulation
@@ -96,12 +88,10 @@ impl VehicleScene {
     }
 
     /// Buffers the record's pose, arrows, reference point and trail head; logs a finished
-    /// trail segment at once (the timeline is already set). Sends the buffer when it holds
-    /// `batch` records.
+    /// trail segment at once (the timeline is already set).
     pub fn step(
         &mut self,
         rec: &RecordingStream,
-        timeline: TimelineName,
         r: &StepRecord,
         params: &RerunParameters,
     ) -> ::rerun::RecordingStreamResult<()> {
@@ -135,9 +125,6 @@ impl VehicleScene {
         self.pending
             .trail_heads
             .push(LineStrip3D::from_iter(self.trail.iter().copied()));
-        if self.pending.times.len() >= self.batch {
-            self.send(rec, timeline)?;
-        }
         Ok(())
     }
 
@@ -196,10 +183,6 @@ pub(super) struct VehiclePlots {
     /// Per series, the times and the values (one per line, row after row) not yet sent
     /// (see [`LIVE_BATCH`](super::LIVE_BATCH)).
     pending: Vec<(Vec<f64>, Vec<f64>)>,
-    /// Records since the scalars were last sent.
-    pending_records: usize,
-    /// Records to buffer before sending ([`batch_records`](super::batch_records)).
-    batch: usize,
 }
 
 impl VehiclePlots {
@@ -209,7 +192,6 @@ impl VehiclePlots {
         rec: &RecordingStream,
         n_rotors: usize,
         root: &str,
-        batch: usize,
     ) -> ::rerun::RecordingStreamResult<VehiclePlots> {
         let series: Vec<(Series, EntityPath)> = Series::all(n_rotors)
             .into_iter()
@@ -230,29 +212,17 @@ impl VehiclePlots {
         }
         Ok(VehiclePlots {
             pending: vec![(Vec::new(), Vec::new()); series.len()],
-            pending_records: 0,
-            batch,
             series,
         })
     }
 
-    /// Buffers the record's values; sends them once `batch` records are waiting.
-    pub fn push(
-        &mut self,
-        rec: &RecordingStream,
-        timeline: TimelineName,
-        r: &StepRecord,
-    ) -> ::rerun::RecordingStreamResult<()> {
+    /// Buffers the record's values.
+    pub fn push(&mut self, r: &StepRecord) {
         for ((series, _), (times, values)) in self.series.iter().zip(&mut self.pending) {
             times.push(r.t);
             let value = |line: &Signal| line.value(r).unwrap_or(f64::NAN);
             values.extend(series.signals.iter().map(value));
         }
-        self.pending_records += 1;
-        if self.pending_records >= self.batch {
-            self.send(rec, timeline)?;
-        }
-        Ok(())
     }
 
     /// Sends every buffered row as one column chunk per series, on `timeline`: a row per
@@ -268,7 +238,6 @@ impl VehiclePlots {
                 Scalars::new(values.drain(..)).columns(rows)
             })?;
         }
-        self.pending_records = 0;
         Ok(())
     }
 }

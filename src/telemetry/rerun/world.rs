@@ -29,10 +29,6 @@ pub(super) struct WorldScene {
     joints: Vec<(EntityPath, ScalarColumn)>,
     /// Tension drawn fully red, N (twice the hanging weight of the heaviest body).
     full_scale_n: f64,
-    /// Records to buffer before sending.
-    batch: usize,
-    /// Records since the last send.
-    pending_records: usize,
 }
 
 /// A cable: its line (redrawn every record), swing and tension plots.
@@ -115,13 +111,11 @@ fn log_shape(
 }
 
 impl WorldScene {
-    /// Logs every static shape, the static obstacles' poses and the plot styles; `batch`
-    /// records are buffered before each send.
+    /// Logs every static shape, the static obstacles' poses and the plot styles.
     pub(super) fn begin(
         rec: &RecordingStream,
         layout: &WorldLayout,
         gravity: f64,
-        batch: usize,
     ) -> RecordingStreamResult<WorldScene> {
         let mut bodies = Vec::new();
         for b in &layout.bodies {
@@ -185,18 +179,15 @@ impl WorldScene {
             attachments,
             joints,
             full_scale_n: (2.0 * heaviest * gravity).max(1e-3),
-            batch: batch.max(1),
-            pending_records: 0,
         })
     }
 
     /// Buffers the bodies' and moving obstacles' poses, the cables and their swing and
-    /// tension, the joints' positions; sends them once `batch` records are waiting. A cable
-    /// that is released is cleared at once (the timeline is at this record's time).
+    /// tension, the joints' positions. A cable that is released is cleared at once (the
+    /// timeline is at this record's time).
     pub(super) fn record(
         &mut self,
         rec: &RecordingStream,
-        timeline: TimelineName,
         r: &WorldRecord<'_>,
     ) -> RecordingStreamResult<()> {
         for ((_, poses), b) in self.bodies.iter_mut().zip(r.bodies) {
@@ -240,10 +231,6 @@ impl WorldScene {
         for ((_, positions), j) in self.joints.iter_mut().zip(r.joints) {
             positions.push(r.t, j.position);
         }
-        self.pending_records += 1;
-        if self.pending_records >= self.batch {
-            self.send(rec, timeline)?;
-        }
         Ok(())
     }
 
@@ -265,7 +252,6 @@ impl WorldScene {
         for (path, positions) in &mut self.joints {
             positions.send(rec, path, timeline)?;
         }
-        self.pending_records = 0;
         Ok(())
     }
 }
