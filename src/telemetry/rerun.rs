@@ -373,8 +373,8 @@ impl Recorder for RerunRecorder {
         let Some(f) = self.flight()? else {
             return Ok(());
         };
-        // No need to send the buffered columns first: they carry their own times, and an
-        // event sent them once per entity (a payload's release added a chunk to each).
+        // The buffered columns carry their own times: an event need not send them first
+        // (which cost a chunk per entity for every event).
         f.rec.set_duration_secs(f.timeline, t);
         f.rec
             .log(f.events.clone(), &TextLog::new(text).with_level("INFO"))
