@@ -109,7 +109,7 @@ fn python_reader_sees_every_series_with_the_recorded_values() {
         ]
         .map(String::from),
     );
-    entities.push(paths::trail_segment(0));
+    entities.push(paths::trail_level(0));
     for i in 1..=airframe.rotors.len() {
         entities.extend([paths::rotor_disc(i), paths::rotor_thrust(i)]);
     }
@@ -470,7 +470,7 @@ fn a_fleet_recording_holds_each_vehicle_s_trail_reference_and_plots_under_its_ow
         ] {
             entities.push(paths::at(&world, p));
         }
-        entities.push(paths::at(&world, &paths::trail_segment(0)));
+        entities.push(paths::at(&world, &paths::trail_level(0)));
         for i in 1..=4 {
             entities.push(paths::at(&world, &paths::rotor_disc(i)));
             entities.push(paths::at(&world, &paths::rotor_thrust(i)));

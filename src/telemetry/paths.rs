@@ -51,7 +51,8 @@ pub fn quad_link(name: &str) -> String {
     format!("{QUAD_LINKS}/{name}")
 }
 
-/// The flown path: one finished strip per segment below it, plus [`TRAIL_HEAD`].
+/// The flown path: its finished part on a few level entities below it ([`trail_level`]),
+/// plus [`TRAIL_HEAD`].
 pub const TRAIL: &str = "world/trail";
 /// The part of the trail flown since the last finished segment; it ends at the vehicle.
 pub const TRAIL_HEAD: &str = "world/trail/head";
@@ -225,9 +226,11 @@ pub fn link_rotor(link: &str, i: usize) -> String {
     format!("{}/rotor_{i}", quad_link(link))
 }
 
-/// Finished trail segment number `k` (0-based). Zero-padded so the viewer sorts them in order.
-pub fn trail_segment(k: usize) -> String {
-    format!("{TRAIL}/s{k:05}")
+/// Level `j` of the trail's finished part: after `k` finished segments it holds `2^j` of them
+/// as one strip when bit `j` of `k` is set, and nothing otherwise; the higher levels hold the
+/// older segments. Zero-padded so the viewer lists them in order.
+pub fn trail_level(j: usize) -> String {
+    format!("{TRAIL}/level_{j:02}")
 }
 
 /// Position axis names, in `p_w` order.
@@ -349,8 +352,8 @@ mod tests {
     }
 
     #[test]
-    fn trail_segments_sort_in_flight_order() {
-        assert!(trail_segment(9) < trail_segment(10));
-        assert!(trail_segment(99_999).starts_with(TRAIL));
+    fn trail_levels_sort_in_order() {
+        assert!(trail_level(9) < trail_level(10));
+        assert!(trail_level(63).starts_with(TRAIL));
     }
 }

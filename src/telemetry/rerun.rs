@@ -43,9 +43,10 @@
 //! * events and the outcome as a text log on [`paths::EVENTS`](super::paths::EVENTS), plus
 //!   ground contact starting and ending.
 //!
-//! The trail is cut into finished segments of [`RerunParameters::trail_segment_len`] points,
-//! each logged once on its own entity, plus a short head that ends at the vehicle. Scrubbing
-//! back hides the segments not yet flown, and no step re-sends the history.
+//! The trail is cut into finished segments of [`RerunParameters::trail_segment_len`] steps,
+//! counted in binary on a few *level* entities (level `j` holds `2^j` segments or nothing;
+//! see [`trail`]), plus a short head that ends at the vehicle. Scrubbing back hides what was
+//! not yet flown, and no record re-sends the history.
 //!
 //! # Layout
 //!
@@ -63,6 +64,7 @@ mod columns;
 mod scene;
 mod series;
 mod sinks;
+mod trail;
 mod vehicle;
 mod world;
 
@@ -85,9 +87,10 @@ pub struct RerunParameters {
     pub thrust_scale_m_per_n: f64,
     /// Length of the wind arrow per m/s of wind, m/(m/s).
     pub wind_scale_s: f64,
-    /// Points per finished trail segment (at least 2). The head is re-sent each step, so a
-    /// step costs up to this many points and a flight `n / trail_segment_len` entities; 100
-    /// keeps both small (≈ 0.6 kB/step, one entity per second at 100 Hz).
+    /// Steps per finished trail segment (at least 1). The head, the points since the last
+    /// finished segment, is re-sent at each record, so a record costs up to this many points;
+    /// the finished part of a flight of `n` records is `log₂(n / trail_segment_len) + 1`
+    /// entities, each point sent at most once per entity (see `rerun/trail.rs`).
     pub trail_segment_len: usize,
     /// Line radius of the trail, m.
     pub trail_radius_m: f64,
@@ -102,7 +105,7 @@ impl Default for RerunParameters {
         Self {
             thrust_scale_m_per_n: 0.05,
             wind_scale_s: 0.1,
-            trail_segment_len: 100,
+            trail_segment_len: 16,
             trail_radius_m: 0.008,
             connect_timeout_s: 2.0,
             spawn_timeout_s: 15.0,
@@ -271,11 +274,9 @@ impl Recorder for RerunRecorder {
         scene::log_static(&rec, info, &self.params).map_err(sdk_err)?;
         let n = info.airframe.rotors.len();
         let plots = VehiclePlots::begin(&rec, n, paths::PLOTS).map_err(sdk_err)?;
-        let seg = self.params.trail_segment_len.max(2);
-        self.params.trail_segment_len = seg;
         let flight = Flight {
             timeline,
-            scene: VehicleScene::new(info, paths::WORLD, seg),
+            scene: VehicleScene::new(info, paths::WORLD, &self.params),
             plots,
             others: Vec::new(),
             events: paths::EVENTS.into(),
@@ -337,10 +338,7 @@ impl Recorder for RerunRecorder {
         if f.others.len() < vehicle {
             f.others.resize_with(vehicle, || None);
         }
-        f.others[vehicle - 1] = Some((
-            VehicleScene::new(info, &root, params.trail_segment_len),
-            plots,
-        ));
+        f.others[vehicle - 1] = Some((VehicleScene::new(info, &root, &params), plots));
         Ok(())
     }
 
@@ -356,7 +354,7 @@ impl Recorder for RerunRecorder {
             return Ok(());
         };
         f.rec.set_duration_secs(f.timeline, r.t);
-        scene.step(&f.rec, r, &params).map_err(sdk_err)?;
+        scene.step(r, &params);
         plots.push(r);
         Ok(())
     }
@@ -523,7 +521,7 @@ impl Flight {
         rec.set_duration_secs(self.timeline, r.t);
         self.last_t = r.t;
 
-        self.scene.step(rec, r, params)?;
+        self.scene.step(r, params);
         self.plots.push(r);
         for j in &r.sensed.joints {
             if let Some(sensed) = self.joint_sensed.get_mut(j.joint) {

@@ -36,8 +36,9 @@ Checks, each reported on stdout, exit status 1 on the first failing group:
 10. Every entity in --sliding (optional) has a Transform3D translation at every logged step,
    and not the same one throughout (a moving obstacle).
 11. The blueprint has a view named each of --views and none named one of --no-views.
-12. With --trail-segment L: vehicle 0's trail is segments of L steps through the CSV's
-   positions plus the head through the rest, and each rotor's thrust arrow is --thrust-scale
+12. With --trail-segment L: at every logged step, vehicle 0's trail levels (level j: 2^j
+   finished segments of L steps, or nothing, as the count of segments' bits say) and head
+   draw exactly the CSV's positions up to then; each rotor's thrust arrow is --thrust-scale
    m per newton of the CSV's thrustN long.
 13. With --chunks K:E1,E2,…: each entity holds exactly K chunks on sim_time (the file batches).
 
@@ -305,34 +306,57 @@ def check_bodies(ds, rrd: Path, csv_path: Path, expected_rows: int, rtol: float)
 
 def check_scene(ds, present: set[str], csv_path: Path, world: str, segment_len: int,
                 thrust_scale: float) -> None:
-    """Check 12: the trail is cut into segments of `segment_len` + 1 points, segment k drawn
-    through the positions of records k·L … (k+1)·L and the head at the last record through the
-    rest; each rotor's thrust arrow (`thrustN` columns) is `thrust_scale` m per newton long."""
+    """Check 12: at every record, the trail's levels (each's latest value, the highest first)
+    and its head draw exactly the CSV's positions up to then, each strip starting where the one
+    before ends; after k finished segments of `segment_len` steps, level j holds 2^j of them
+    when bit j of k is set and nothing otherwise, and there are as many levels as k has bits.
+    Each rotor's thrust arrow (`thrustN` columns) is `thrust_scale` m per newton long."""
     cols, rows = read_csv(csv_path)
     n = len(rows)
     pos = [[r[k] for k in "xyz"] for r in rows]
-    segments = (n - 1) // segment_len
+    finished = (n - 1) // segment_len
 
     def points_close(got, want) -> bool:
         return len(got) == len(want) and all(
             all(close(float(a), b, 1e-6) for a, b in zip(p, q)) for p, q in zip(got, want))
 
-    for k in range(segments + 1):
-        entity = f"{world}/trail/s{k:05d}"
-        if k == segments:
-            if entity in present:
-                fail(f"{entity}: a segment beyond the {segments} the flight finished")
-            break
-        strips = [first(v) for v in rows_of(ds, entity, "LineStrips3D:strips").values()]
-        want = pos[k * segment_len:(k + 1) * segment_len + 1]
-        if len(strips) != 1 or not points_close(strips[0], want):
-            fail(f"{entity}: {len(strips)} strips, points {strips[:1]} (want {len(want)} "
-                 f"positions from record {k * segment_len})")
-    heads = rows_of(ds, f"{world}/trail/head", "LineStrips3D:strips")
-    last = heads[max(heads)]
-    if not points_close(first(last), pos[segments * segment_len:]):
-        fail(f"{world}/trail/head at the end: {first(last)}, want positions from record "
-             f"{segments * segment_len} on")
+    levels = [f"{world}/trail/level_{j:02d}" for j in range(finished.bit_length())]
+    drawn_levels = sorted(e for e in present if re.fullmatch(rf"{world}/trail/level_\d+", e))
+    if drawn_levels != levels:
+        fail(f"{world}/trail: levels {drawn_levels}, want {levels} for {finished} segments")
+    by_level = [sorted(rows_of(ds, e, "LineStrips3D:strips").items()) for e in levels]
+    heads = sorted(rows_of(ds, f"{world}/trail/head", "LineStrips3D:strips").items())
+    # Latest-at by hand: walk the records in time order, each entity's rows beside them.
+    cursor, latest = [0] * (len(levels) + 1), [None] * (len(levels) + 1)
+    for i, r in enumerate(rows):
+        t_ns = round(r["t"] * 1e9)
+        for e, entity_rows in enumerate(by_level + [heads]):
+            while cursor[e] < len(entity_rows) and entity_rows[cursor[e]][0] <= t_ns + 1:
+                latest[e] = entity_rows[cursor[e]][1]
+                cursor[e] += 1
+        k = i // segment_len
+        strips = []
+        for j in reversed(range(len(levels))):
+            cell = latest[j]
+            count = 0 if cell is None else len(cell)
+            size = 0 if count == 0 else len(cell[0])
+            want = (1 << j) * segment_len + 1 if k >> j & 1 else 0
+            if count > 1 or size != want:
+                fail(f"{levels[j]} at t = {r['t']!r}: {count} strips of {size} points, want "
+                     f"{want} points after {k} segments")
+            if size:
+                strips.append([[float(a) for a in p] for p in cell[0]])
+        head = first(latest[-1])
+        strips.append([] if head is None else [[float(a) for a in p] for p in head])
+        drawn = strips[0]
+        for strip in strips[1:]:
+            if not strip or not points_close(strip[:1], drawn[-1:]):
+                fail(f"{world}/trail at t = {r['t']!r}: a strip starts at {strip[:1]}, not where "
+                     f"the one before ends ({drawn[-1:]})")
+            drawn = drawn + strip[1:]
+        if not points_close(drawn, pos[:i + 1]):
+            fail(f"{world}/trail at t = {r['t']!r}: draws {len(drawn)} points, want the "
+                 f"{i + 1} positions flown")
     thrusts = [c for c in cols if re.fullmatch(r"thrust\d+", c)]
     for c in thrusts:
         entity = f"{world}/quad/rotor_{c[len('thrust'):]}/thrust"
@@ -342,8 +366,9 @@ def check_scene(ds, present: set[str], csv_path: Path, world: str, segment_len: 
             length = math.sqrt(sum(float(a) ** 2 for a in v)) if v is not None else None
             if length is None or not close(length, r[c] * thrust_scale, 1e-5):
                 fail(f"{entity} at t = {r['t']!r}: {length} m long, csv {c} = {r[c]} N")
-    ok(f"{world}/trail: {segments} segments of {segment_len} steps and the head through every "
-       f"position; {len(thrusts)} thrust arrows {thrust_scale} m/N long at all {n} times")
+    ok(f"{world}/trail: {finished} segments of {segment_len} steps on {len(levels)} levels and "
+       f"the head draw every position flown at all {n} times; {len(thrusts)} thrust arrows "
+       f"{thrust_scale} m/N long")
 
 
 def check_chunks(rrd: Path, entities: list[str], k: int) -> None:

@@ -4,6 +4,7 @@
 
 use super::columns::{send_at, time_column, Poses};
 use super::series::{Series, Signal};
+use super::trail::{LevelChange, Trail};
 use super::{f3, scene, RerunParameters};
 use crate::telemetry::{paths, FlightInfo, StepRecord};
 use ::rerun::{
@@ -26,8 +27,10 @@ pub(super) struct VehicleScene {
     wind: EntityPath,
     reference: EntityPath,
     trail_head: EntityPath,
-    trail: Vec<[f32; 3]>,
-    trail_segment: usize,
+    trail: Trail,
+    /// The trail's levels (see [`trail`](super::trail)), created as the trail grows.
+    trail_levels: Vec<TrailLevel>,
+    trail_radius_m: f32,
     /// The body's transform at each record.
     pose: Poses,
     /// An articulated airframe's moving links (`world/quad/links/<link>`), by link index,
@@ -49,9 +52,57 @@ struct PendingScene {
     trail_heads: Vec<LineStrip3D>,
 }
 
+/// One level of the trail: its entity and its changes not yet sent, each a time and the
+/// strips the level holds from then on (one, or none once merged into a higher level).
+struct TrailLevel {
+    path: EntityPath,
+    times: Vec<f64>,
+    strips: Vec<LineStrip3D>,
+    strips_per_change: Vec<usize>,
+}
+
+impl TrailLevel {
+    fn push(&mut self, t: f64, change: LevelChange<'_>) {
+        self.times.push(t);
+        let strips = match change {
+            LevelChange::Set(points) => {
+                self.strips
+                    .push(LineStrip3D::from_iter(points.iter().copied()));
+                1
+            }
+            LevelChange::Cleared => 0,
+        };
+        self.strips_per_change.push(strips);
+    }
+
+    /// Sends the buffered changes as one chunk, each strip in the trail's colour.
+    fn send(
+        &mut self,
+        rec: &RecordingStream,
+        timeline: TimelineName,
+        radius_m: f32,
+    ) -> ::rerun::RecordingStreamResult<()> {
+        let TrailLevel {
+            path,
+            times,
+            strips,
+            strips_per_change,
+        } = self;
+        let n = strips.len();
+        let counts = std::mem::take(strips_per_change);
+        send_at(rec, path, timeline, times, || {
+            LineStrips3D::update_fields()
+                .with_strips(strips.drain(..))
+                .with_colors(std::iter::repeat_n(scene::trail_color(), n))
+                .with_radii(std::iter::repeat_n(radius_m, n))
+                .columns(counts)
+        })
+    }
+}
+
 impl VehicleScene {
     /// The entities of the vehicle `info` describes, under `root`.
-    pub fn new(info: &FlightInfo<'_>, root: &str, segment_len: usize) -> VehicleScene {
+    pub fn new(info: &FlightInfo<'_>, root: &str, params: &RerunParameters) -> VehicleScene {
         let at = |p: &str| EntityPath::from(paths::at(root, p));
         let n_rotors = info.airframe.rotors.len();
         VehicleScene {
@@ -66,8 +117,9 @@ impl VehicleScene {
             wind: at(paths::WIND_ARROW),
             reference: at(paths::REFERENCE_POINT),
             trail_head: at(paths::TRAIL_HEAD),
-            trail: Vec::with_capacity(segment_len + 1),
-            trail_segment: 0,
+            trail: Trail::new(params.trail_segment_len),
+            trail_levels: Vec::new(),
+            trail_radius_m: params.trail_radius_m as f32,
             links: info
                 .airframe
                 .articulation
@@ -83,18 +135,8 @@ impl VehicleScene {
         }
     }
 
-    fn segment_path(&self) -> String {
-        paths::at(&self.root, &paths::trail_segment(self.trail_segment))
-    }
-
-    /// Buffers the record's pose, arrows, reference point and trail head; logs a finished
-    /// trail segment at once (the timeline is already set).
-    pub fn step(
-        &mut self,
-        rec: &RecordingStream,
-        r: &StepRecord,
-        params: &RerunParameters,
-    ) -> ::rerun::RecordingStreamResult<()> {
+    /// Buffers the record's pose, arrows, reference point and trail.
+    pub fn step(&mut self, r: &StepRecord, params: &RerunParameters) {
         self.pose.push(r.t, &r.p_w, &r.q_wb);
         let p = &mut self.pending;
         p.times.push(r.t);
@@ -109,23 +151,21 @@ impl VehicleScene {
         p.wind_vectors.push(f3(&(r.wind_w * params.wind_scale_s)));
         p.reference.push(f3(&r.reference.p_w));
 
-        self.trail.push(f3(&r.p_w));
-        if self.trail.len() > params.trail_segment_len {
-            rec.log(
-                self.segment_path(),
-                &LineStrips3D::new([LineStrip3D::from_iter(self.trail.iter().copied())])
-                    .with_colors([scene::trail_color()])
-                    .with_radii([params.trail_radius_m as f32]),
-            )?;
-            self.trail_segment += 1;
-            let last = self.trail[self.trail.len() - 1];
-            self.trail.clear();
-            self.trail.push(last);
-        }
+        let (root, levels, t) = (&self.root, &mut self.trail_levels, r.t);
+        self.trail.push(f3(&r.p_w), |j, change| {
+            if j == levels.len() {
+                levels.push(TrailLevel {
+                    path: paths::at(root, &paths::trail_level(j)).into(),
+                    times: Vec::new(),
+                    strips: Vec::new(),
+                    strips_per_change: Vec::new(),
+                });
+            }
+            levels[j].push(t, change);
+        });
         self.pending
             .trail_heads
-            .push(LineStrip3D::from_iter(self.trail.iter().copied()));
-        Ok(())
+            .push(LineStrip3D::from_iter(self.trail.head().iter().copied()));
     }
 
     /// Sends everything buffered, one column chunk per entity.
@@ -137,6 +177,9 @@ impl VehicleScene {
         self.pose.send(rec, &self.quad, timeline)?;
         for (path, poses) in &mut self.links {
             poses.send(rec, path, timeline)?;
+        }
+        for level in &mut self.trail_levels {
+            level.send(rec, timeline, self.trail_radius_m)?;
         }
         let p = &mut self.pending;
         if p.times.is_empty() {
