@@ -3,7 +3,7 @@
 //! taut flag — and an articulated vehicle's joints (true state, drive effort, and the sensed
 //! readings of joints with a sensor) — one row per logged step, beside `timeseries.csv`.
 
-use super::csv::write_f64;
+use super::csv::rows::RowWriter;
 use super::record::{FlightInfo, Recorder, StepRecord, TelemetryError, WorldRecord};
 use crate::outcome::Outcome;
 use crate::world::{AttachmentState, BodyState, WorldLayout};
@@ -105,8 +105,10 @@ pub fn bodies_columns(layout: &WorldLayout) -> Vec<String> {
 #[derive(Debug)]
 pub struct BodiesCsvRecorder {
     path: PathBuf,
-    writer: Option<::csv::Writer<File>>,
-    cell: String,
+    /// The rows' writer thread (see `csv/rows.rs`), from `begin_world` to `finish`.
+    rows: Option<RowWriter>,
+    /// The row being assembled.
+    row: Vec<f64>,
     /// Per moving joint: whether it is sensed, and its last reading (position, velocity).
     readings: Vec<Option<(f64, f64)>>,
 }
@@ -116,8 +118,8 @@ impl BodiesCsvRecorder {
     pub fn new(path: impl Into<PathBuf>) -> Self {
         Self {
             path: path.into(),
-            writer: None,
-            cell: String::new(),
+            rows: None,
+            row: Vec::new(),
             readings: Vec::new(),
         }
     }
@@ -144,10 +146,14 @@ impl Recorder for BodiesCsvRecorder {
             source,
         })?;
         let mut writer = ::csv::Writer::from_writer(file);
-        writer
-            .write_record(bodies_columns(layout))
-            .map_err(|e| self.error(e))?;
-        self.writer = Some(writer);
+        let columns = bodies_columns(layout);
+        writer.write_record(&columns).map_err(|e| self.error(e))?;
+        let rows =
+            RowWriter::spawn(writer, columns.len()).map_err(|source| TelemetryError::Io {
+                path: self.path.clone(),
+                source,
+            })?;
+        self.rows = Some(rows);
         self.readings = (0..layout.joints.len())
             .map(|k| {
                 layout
@@ -171,35 +177,25 @@ impl Recorder for BodiesCsvRecorder {
     }
 
     fn record_world(&mut self, r: &WorldRecord<'_>) -> Result<(), TelemetryError> {
-        let Some(writer) = self.writer.as_mut() else {
+        let Some(rows) = self.rows.as_mut() else {
             return Ok(());
         };
-        let cell = &mut self.cell;
-        let mut put = |v: f64| {
-            cell.clear();
-            write_f64(cell, v);
-            writer.write_field(&*cell)
-        };
-        let mut result = put(r.t);
+        let row = &mut self.row;
+        row.clear();
+        row.push(r.t);
         for (b, contact) in r.bodies.iter().zip(r.body_contact) {
-            for f in BODY_FIELDS {
-                result = result.and_then(|()| put((f.3)(b, *contact)));
-            }
+            row.extend(BODY_FIELDS.iter().map(|f| (f.3)(b, *contact)));
         }
         for a in r.attachments {
-            for f in ATTACHMENT_FIELDS {
-                result = result.and_then(|()| put((f.3)(a)));
-            }
+            row.extend(ATTACHMENT_FIELDS.iter().map(|f| (f.3)(a)));
         }
         for (k, j) in r.joints.iter().enumerate() {
-            for f in JOINT_FIELDS {
-                result = result.and_then(|()| put((f.3)(j)));
-            }
+            row.extend(JOINT_FIELDS.iter().map(|f| (f.3)(j)));
             if let Some(Some((q, qdot))) = self.readings.get(k) {
-                result = result.and_then(|()| put(*q)).and_then(|()| put(*qdot));
+                row.extend([*q, *qdot]);
             }
         }
-        let result = result.and_then(|()| writer.write_record(None::<&[u8]>));
+        let result = rows.push(row.drain(..));
         result.map_err(|e| self.error(e))
     }
 
@@ -208,12 +204,9 @@ impl Recorder for BodiesCsvRecorder {
     }
 
     fn finish(&mut self, _outcome: &Outcome) -> Result<(), TelemetryError> {
-        if let Some(mut writer) = self.writer.take() {
-            writer.flush().map_err(|source| TelemetryError::Io {
-                path: self.path.clone(),
-                source,
-            })?;
+        match self.rows.take() {
+            Some(rows) => rows.finish().map_err(|e| self.error(e)),
+            None => Ok(()),
         }
-        Ok(())
     }
 }

@@ -10,6 +10,8 @@
 //! in plain decimal for magnitudes in `[1e-5, 1e16)` and in exponent form (`1e-300`)
 //! otherwise, so that tiny values do not print as hundreds of zeros.
 
+pub(super) mod rows;
+
 use super::record::{FlightInfo, Recorder, StepRecord, TelemetryError};
 use crate::outcome::Outcome;
 use crate::types::RotorVec;
@@ -229,15 +231,16 @@ pub(crate) fn write_f64(out: &mut String, v: f64) {
 
 /// Writes `timeseries.csv`: a header from [`csv_columns`], then one row per logged step.
 ///
-/// The file is created (truncated) at [`Recorder::begin`], written through the csv crate's
-/// buffer and flushed at [`Recorder::finish`]. Events are not part of the time series; the
-/// run summary and the rerun recording carry them.
+/// The file is created (truncated) and its header written at [`Recorder::begin`]; the rows
+/// are formatted and written through the csv crate's buffer on a writer thread of the
+/// recorder's own (`csv/rows.rs`), and [`Recorder::finish`] waits for the last of them and the
+/// flush. Events are not part of the time series; the run summary and the rerun recording
+/// carry them.
 #[derive(Debug)]
 pub struct CsvRecorder {
     path: PathBuf,
     columns: Vec<ColumnDef>,
-    writer: Option<::csv::Writer<File>>,
-    cell: String,
+    rows: Option<rows::RowWriter>,
 }
 
 impl CsvRecorder {
@@ -246,8 +249,7 @@ impl CsvRecorder {
         Self {
             path: path.into(),
             columns: Vec::new(),
-            writer: None,
-            cell: String::new(),
+            rows: None,
         }
     }
 
@@ -294,24 +296,17 @@ impl Recorder for CsvRecorder {
         writer
             .write_record(self.columns.iter().map(|c| c.name.as_str()))
             .map_err(|e| self.csv_error(e))?;
-        self.writer = Some(writer);
+        let rows =
+            rows::RowWriter::spawn(writer, self.columns.len()).map_err(|e| self.io_error(e))?;
+        self.rows = Some(rows);
         Ok(())
     }
 
     fn record(&mut self, record: &StepRecord) -> Result<(), TelemetryError> {
-        let Some(writer) = self.writer.as_mut() else {
+        let Some(rows) = self.rows.as_mut() else {
             return Err(self.not_begun());
         };
-        let mut result = Ok(());
-        for c in &self.columns {
-            self.cell.clear();
-            write_f64(&mut self.cell, c.value(record));
-            result = writer.write_field(&self.cell);
-            if result.is_err() {
-                break;
-            }
-        }
-        let result = result.and_then(|()| writer.write_record(None::<&[u8]>));
+        let result = rows.push(self.columns.iter().map(|c| c.value(record)));
         result.map_err(|e| self.csv_error(e))
     }
 
@@ -320,10 +315,10 @@ impl Recorder for CsvRecorder {
     }
 
     fn finish(&mut self, _outcome: &Outcome) -> Result<(), TelemetryError> {
-        let Some(mut writer) = self.writer.take() else {
+        let Some(rows) = self.rows.take() else {
             return Err(self.not_begun());
         };
-        writer.flush().map_err(|e| self.io_error(e))
+        rows.finish().map_err(|e| self.csv_error(e))
     }
 }
 
