@@ -389,22 +389,22 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
     );
 }
 
-/// A payload on a cable, dropped at 1 s (`[[release]]`): the payload is drawn where
+/// A payload on a cable, dropped at 4 s (`[[release]]`): the payload is drawn where
 /// `bodies.csv` has it at every step, the cable's line, swing and tension are recorded while it
-/// holds, and its line is cleared once, when it lets go. Logged at 1 kHz for 1.2 s, its 1201
+/// holds, and its line is cleared once, when it lets go. Logged at 1 kHz for 4.2 s, its 4201
 /// records go to the file in two equal batches: two chunks per moving entity.
 #[test]
 fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     if skip_python() {
         return;
     }
-    let (rate, duration) = (1000.0, 1.2);
+    let (rate, duration) = (1000.0, 4.2);
     let dir = fly_short(
         "payload_hover_fuzzy.toml",
         "rerun_readback_drop",
         rate,
         duration,
-        &[r#"release=[{ attachment = "cable", at_s = 1.0 }]"#],
+        &[r#"release=[{ attachment = "cable", at_s = 4.0 }]"#],
     );
     // The cable's swing and tension end at the release: --bodies checks them, not as series
     // of one row per step.

@@ -459,10 +459,12 @@ const LIVE_BATCH: usize = 100;
 /// Nobody is waiting for the data, and what a chunk costs the SDK's file encoder is mostly
 /// per chunk (its schema and metadata), not per row: ten times fewer chunks took a saved
 /// 10 s flight's whole process from 710.7 M to 555.8 M instructions and its `.rrd` from
-/// 2.17 MB to 1.67 MB (BENCHMARKS.md).
-/// 1000 records are 10 simulated seconds at 100 Hz, 1 s at 1 kHz: long flights still send
-/// while they fly, so the encoder thread works beside the flight, not after it.
-const FILE_BATCH: usize = 1000;
+/// 2.17 MB to 1.67 MB, and batches of 4000 records instead of 1000 took the encoder's thread of
+/// the 20 s paper run (1 kHz) from 736 M to 603 M instructions (BENCHMARKS.md). 4000 records
+/// are 40 simulated seconds at 100 Hz, 4 s at 1 kHz: long flights still send while they fly,
+/// so the encoder works beside the flight, and what is left for it after the flight stays a
+/// few milliseconds (10 000 measured no better).
+const FILE_BATCH: usize = 4000;
 
 /// The records a flight like `info` logs, both ends included (`duration × rate + 1`).
 fn expected_records(info: &FlightInfo<'_>) -> usize {
@@ -472,9 +474,9 @@ fn expected_records(info: &FlightInfo<'_>) -> usize {
 /// How many records to buffer for these destinations, for a flight expected to log
 /// `expected` records: [`LIVE_BATCH`] if a viewer receives them; else the flight cut into
 /// equal parts of at most [`FILE_BATCH`]. Equal parts, because a chunk of one row costs the
-/// encoder as much as one of a thousand: a 10 s flight at 100 Hz logs 1001 records, which
-/// in batches of 1000 left a one-row chunk per entity at the end (BENCHMARKS.md,
-/// 2026-12-25); now it is two of 501, and the first is encoded while the flight goes on.
+/// encoder as much as one of a thousand: a 10 s flight at 100 Hz logged 1001 records, which in
+/// batches of 1000 left a one-row chunk per entity at the end (BENCHMARKS.md, 2026-12-25);
+/// a 20 s flight at 1 kHz logs 20 001, six sends of 3334.
 fn batch_records(live: &[RerunMode], expected: usize) -> usize {
     let viewer = live
         .iter()
@@ -569,13 +571,13 @@ mod tests {
         let files = |expected| batch_records(std::slice::from_ref(&file), expected);
         assert_eq!(files(FILE_BATCH), FILE_BATCH);
         assert_eq!(batch_records(&[], FILE_BATCH), FILE_BATCH);
-        // 10 s at 100 Hz: two sends of 501, not 1000 and a lone last record.
-        assert_eq!(files(1001), 501);
-        assert_eq!(files(2000), 1000);
-        assert_eq!(files(10_001), 910);
-        assert_eq!(files(201), 201);
+        // 20 s at 1 kHz: six sends of 3334, not five of 4000 and a lone last record.
+        assert_eq!(files(20_001), 3334);
+        assert_eq!(files(4001), 2001);
+        assert_eq!(files(8000), 4000);
+        assert_eq!(files(1001), 1001);
         assert_eq!(files(0), 1);
-        for expected in [1, 999, 1000, 1001, 1999, 2001, 60_001] {
+        for expected in [1, 3999, 4000, 4001, 7999, 8001, 20_001, 600_001] {
             let batch = files(expected);
             let sends = expected.div_ceil(batch);
             assert!(batch <= FILE_BATCH, "{expected}: {batch}");
