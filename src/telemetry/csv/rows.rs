@@ -35,7 +35,16 @@ pub(in crate::telemetry) struct RowWriter {
 impl RowWriter {
     /// Starts the writer thread on `writer` (the header already written) for rows of `width`
     /// values.
+    ///
+    /// The rows are written without the csv crate's check of each field for characters that
+    /// need quotes (the paper run's CSV thread: 767 M instructions with it, 658 M without): a
+    /// formatted number never holds a comma, a quote or a line break. The header went through
+    /// `writer`, which quotes what needs it.
     pub fn spawn(writer: ::csv::Writer<File>, width: usize) -> std::io::Result<RowWriter> {
+        let file = writer.into_inner().map_err(|e| e.into_error())?;
+        let writer = ::csv::WriterBuilder::new()
+            .quote_style(::csv::QuoteStyle::Never)
+            .from_writer(file);
         let (to_writer, batches) = mpsc::sync_channel::<Vec<f64>>(QUEUED_BATCHES);
         let (give_back, written) = mpsc::channel();
         let thread = std::thread::Builder::new()
