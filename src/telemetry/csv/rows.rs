@@ -204,6 +204,19 @@ mod tests {
     }
 
     #[test]
+    fn the_header_is_quoted_where_it_needs_it_and_the_rows_never_are() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("rows.csv");
+        let mut header = writer_to(&path);
+        header.write_record(["load, kg", "t"]).unwrap();
+        let mut w = RowWriter::spawn(header, 2).unwrap();
+        w.push([-1.5e-300, f64::NAN].into_iter()).unwrap();
+        w.finish().unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text, "\"load, kg\",t\n-1.5e-300,NaN\n");
+    }
+
+    #[test]
     fn a_row_of_the_wrong_length_is_refused_and_the_rows_before_it_kept() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("rows.csv");
