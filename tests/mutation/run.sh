@@ -87,12 +87,17 @@ recording)
     # What a rerun recording holds: each plotted line and 3D value, read back with rerun's own
     # Python reader and compared with the flight's CSVs.
     FILES=(src/telemetry/rerun/columns.rs src/telemetry/rerun/series.rs
-        src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs)
+        src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs src/telemetry/rerun/trail.rs)
     TESTS=(--lib --test rerun_readback)
+    ;;
+csv)
+    # The CSV writer thread: every row, in order, byte for byte; errors reported, not lost.
+    FILES=(src/telemetry/csv/rows.rs)
+    TESTS=(--lib)
     ;;
 *)
     echo "tests/mutation/run.sh: unknown module '$module'" \
-        "(wind sensors metrics reference actuation plant control sim batch recording)" >&2
+        "(wind sensors metrics reference actuation plant control sim batch recording csv)" >&2
     exit 2
     ;;
 esac

@@ -249,6 +249,29 @@ mod tests {
         );
     }
 
+    /// `e` is the "no space left on device" that every write to /dev/full gets.
+    fn assert_no_space_left(e: &::csv::Error) {
+        match e.kind() {
+            ::csv::ErrorKind::Io(io) => assert_eq!(io.raw_os_error(), Some(28), "{io}"),
+            other => panic!("not an I/O error: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_write_that_fails_only_at_the_end_is_reported_by_finish() {
+        // Fewer rows than a batch and than the csv crate's buffer: nothing reaches the disk
+        // before `finish`, which must still say that it failed.
+        let full = std::path::Path::new("/dev/full");
+        if !full.exists() {
+            return;
+        }
+        let writer = ::csv::Writer::from_writer(File::options().write(true).open(full).unwrap());
+        let mut w = RowWriter::spawn(writer, 2).unwrap();
+        w.push([1.0, 2.0].into_iter()).unwrap();
+        let e = w.finish().unwrap_err();
+        assert_no_space_left(&e);
+    }
+
     #[test]
     fn a_write_that_fails_is_reported_not_lost() {
         // Linux's /dev/full accepts the open and fails every write with "no space left".
@@ -269,9 +292,6 @@ mod tests {
             Some(e) => e,
             None => w.finish().unwrap_err(),
         };
-        match e.kind() {
-            ::csv::ErrorKind::Io(io) => assert_eq!(io.raw_os_error(), Some(28), "{io}"),
-            other => panic!("not an I/O error: {other:?}"),
-        }
+        assert_no_space_left(&e);
     }
 }
