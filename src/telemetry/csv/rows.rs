@@ -249,6 +249,13 @@ mod tests {
         );
     }
 
+    /// A writer of rows of `width` onto Linux's /dev/full, which accepts the open and fails
+    /// every write with "no space left on device"; `None` where there is no /dev/full.
+    fn writer_onto_a_full_disk(width: usize) -> Option<RowWriter> {
+        let full = File::options().write(true).open("/dev/full").ok()?;
+        Some(RowWriter::spawn(::csv::Writer::from_writer(full), width).unwrap())
+    }
+
     /// `e` is the "no space left on device" that every write to /dev/full gets.
     fn assert_no_space_left(e: &::csv::Error) {
         match e.kind() {
@@ -261,12 +268,9 @@ mod tests {
     fn a_write_that_fails_only_at_the_end_is_reported_by_finish() {
         // Fewer rows than a batch and than the csv crate's buffer: nothing reaches the disk
         // before `finish`, which must still say that it failed.
-        let full = std::path::Path::new("/dev/full");
-        if !full.exists() {
+        let Some(mut w) = writer_onto_a_full_disk(2) else {
             return;
-        }
-        let writer = ::csv::Writer::from_writer(File::options().write(true).open(full).unwrap());
-        let mut w = RowWriter::spawn(writer, 2).unwrap();
+        };
         w.push([1.0, 2.0].into_iter()).unwrap();
         let e = w.finish().unwrap_err();
         assert_no_space_left(&e);
@@ -274,13 +278,9 @@ mod tests {
 
     #[test]
     fn a_write_that_fails_is_reported_not_lost() {
-        // Linux's /dev/full accepts the open and fails every write with "no space left".
-        let full = std::path::Path::new("/dev/full");
-        if !full.exists() {
+        let Some(mut w) = writer_onto_a_full_disk(8) else {
             return;
-        }
-        let writer = ::csv::Writer::from_writer(File::options().write(true).open(full).unwrap());
-        let mut w = RowWriter::spawn(writer, 8).unwrap();
+        };
         let mut failed = None;
         for i in 0..(ROWS_PER_BATCH * (QUEUED_BATCHES + 4)) {
             if let Err(e) = w.push((0..8).map(|j| value(i, j))) {
