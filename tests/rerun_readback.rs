@@ -180,6 +180,19 @@ fn read_back(venv: &str, rrd: &Path, csv: &Path, rate: f64, duration: f64, entit
     read_back_with(venv, rrd, csv, rate, duration, entities, &[]);
 }
 
+/// [`read_back_with`] on the `recording.rrd` and `timeseries.csv` a run wrote into `dir`.
+fn read_back_run(dir: &Path, rate: f64, duration: f64, entities: &[String], checks: &[String]) {
+    read_back_with(
+        &python_venv(),
+        &dir.join("recording.rrd"),
+        &dir.join("timeseries.csv"),
+        rate,
+        duration,
+        entities,
+        checks,
+    );
+}
+
 /// [`read_back`] with more of read_back.py's checks (`--moving`, `--sliding`, `--bodies`).
 fn read_back_with(
     venv: &str,
@@ -256,15 +269,7 @@ fn a_quadlab_run_recording_reads_back_and_matches_its_csv() {
         format!("--thrust-scale={}", drawn.thrust_scale_m_per_n),
         format!("--chunks=1:{}", batched.join(",")),
     ];
-    read_back_with(
-        &python_venv(),
-        &dir.join("recording.rrd"),
-        &dir.join("timeseries.csv"),
-        rate,
-        duration,
-        &entities,
-        &checks,
-    );
+    read_back_run(&dir, rate, duration, &entities, &checks);
 }
 
 /// A third-party airframe whose visual mesh exists: the recording draws the mesh (rerun's
@@ -293,15 +298,7 @@ fn a_third_party_airframe_records_its_visual_mesh_as_an_asset() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut entities = paths::scalar_series();
     entities.extend([paths::quad_mesh(1), paths::QUAD.to_string()]);
-    let venv = python_venv();
-    read_back(
-        &venv,
-        &out.join("recording.rrd"),
-        &out.join("timeseries.csv"),
-        100.0,
-        1.0,
-        &entities,
-    );
+    read_back_run(&out, 100.0, 1.0, &entities, &[]);
 }
 
 /// An articulated airframe draws each moving link on its own entity below the vehicle, moved
@@ -340,11 +337,8 @@ fn an_articulated_airframe_records_every_link_with_its_own_transform() {
     // The gripper is fixed to the forearm: it is drawn with it.
     entities.push(format!("{}/body/spheres", paths::quad_link("arm_fore")));
     let links = [paths::quad_link("arm_upper"), paths::quad_link("arm_fore")];
-    let venv = python_venv();
-    read_back_with(
-        &venv,
-        &out.join("recording.rrd"),
-        &out.join("timeseries.csv"),
+    read_back_run(
+        &out,
         100.0,
         3.0,
         &entities,
@@ -378,10 +372,8 @@ fn a_moving_obstacle_is_drawn_where_it_is_at_every_step() {
     let platform = paths::obstacle("platform");
     let mut entities = paths::scalar_series();
     entities.extend([paths::QUAD.to_string(), platform.clone()]);
-    read_back_with(
-        &python_venv(),
-        &dir.join("recording.rrd"),
-        &dir.join("timeseries.csv"),
+    read_back_run(
+        &dir,
         rate,
         duration,
         &entities,
@@ -412,10 +404,8 @@ fn a_dropped_payload_s_cable_is_drawn_until_it_lets_go() {
     entities.extend([paths::body("payload"), paths::attachment("cable")]);
     let mut batched = paths::scalar_series();
     batched.extend([paths::QUAD.to_string(), paths::body("payload")]);
-    read_back_with(
-        &python_venv(),
-        &dir.join("recording.rrd"),
-        &dir.join("timeseries.csv"),
+    read_back_run(
+        &dir,
         rate,
         duration,
         &entities,
