@@ -26,6 +26,12 @@ use quadlab::telemetry::RerunMode;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// mimalloc instead of the system's: rapier allocates and frees aligned buffers every step and
+/// the rerun encoder a chunk's worth of small ones; measured (BENCHMARKS.md) −3.5 % wall on the
+/// bench scenario's `quadlab run`, −5 % with a recording. No result depends on it.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 /// `print!` that ignores a closed stdout (a reader that has gone, as `head -1`): the run's
 /// files are written and its exit code stands either way.
 macro_rules! say {

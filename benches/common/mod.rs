@@ -6,6 +6,11 @@
 
 pub mod rk4;
 
+/// The allocator the `quadlab` binary runs with (`src/main.rs`), so that what is timed here is
+/// what a user's run does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use quadlab::plant::{Plant, PlantParams};
 use quadlab::scenario::{load_scenario, Scenario};
 use quadlab::sim::{Flight, FlightSetup, GroundPolicy};
