@@ -217,16 +217,33 @@ pub fn columns_markdown_table(columns: &[ColumnDef]) -> String {
 /// decimal for ordinary magnitudes, exponent form for the very small and very large.
 ///
 /// The text is that of `format!("{v}")` for ordinary magnitudes and `format!("{v:e}")` for
-/// the others, made by `ryu`: the same shortest digits, and ryu switches to the exponent form at
-/// the same magnitudes, but writes an integral value as `1.0` where `core::fmt` writes `1`.
+/// the others, made by `zmij`: the same shortest digits, and zmij switches to the exponent form
+/// at the same magnitudes, but writes an integral value as `1.0` where `core::fmt` writes `1`,
+/// and a positive exponent as `e+16` where `core::fmt` writes `e16`; both are mended here.
 /// One exception: when two shortest candidates are equally near the value (an exact decimal
 /// tie: 113 of 1.2 M test values, none below 10¹²), the two may take different
 /// last digits; both read back as the same bits. Formatting was a fifth of a whole `quadlab
-/// run` of the bench scenario with `core::fmt`.
+/// run` of the bench scenario with `core::fmt`; zmij takes half the time `ryu` took (which
+/// wrote the same text, but for the `+`) and, on this two-vCPU machine, a thread formatting
+/// beside the flight slows the flight by most of what it spends.
 pub(crate) fn write_f64(out: &mut String, v: f64) {
-    let mut buffer = ryu::Buffer::new();
+    let mut buffer = zmij::Buffer::new();
     let text = buffer.format(v);
-    out.push_str(text.strip_suffix(".0").unwrap_or(text));
+    let text = text.strip_suffix(".0").unwrap_or(text);
+    // Only magnitudes from 10¹⁶ up have a positive exponent (a `str` pattern search per cell
+    // would cost more than the formatting saves).
+    let exponent_sign = if v.abs() >= 1e16 {
+        text.split_once('+')
+    } else {
+        None
+    };
+    match exponent_sign {
+        Some((mantissa, exponent)) => {
+            out.push_str(mantissa);
+            out.push_str(exponent);
+        }
+        None => out.push_str(text),
+    }
 }
 
 /// Writes `timeseries.csv`: a header from [`csv_columns`], then one row per logged step.
@@ -465,7 +482,7 @@ mod tests {
                 "{cell} does not read back as {v:e}"
             );
             if cell != core {
-                // Two shortest candidates equally near the value: ryu and core::fmt may take
+                // Two shortest candidates equally near the value: zmij and core::fmt may take
                 // either last digit. Same length, same digits but the last, one apart.
                 let (a, b) = (cell.as_bytes(), core.as_bytes());
                 let last = a.iter().zip(b).rposition(|(x, y)| x != y);
@@ -477,7 +494,7 @@ mod tests {
                                 && a[i].abs_diff(b[i]) == 1
                                 && (i + 1 == a.len() || a[i + 1] == b'e')
                         }),
-                    "{:#x}: ryu {cell}, core::fmt {core}",
+                    "{:#x}: zmij {cell}, core::fmt {core}",
                     v.to_bits()
                 );
                 ties += 1;

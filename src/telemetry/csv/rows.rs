@@ -9,6 +9,7 @@
 
 use super::write_f64;
 use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::sync::mpsc::{self, Receiver, SyncSender};
 use std::thread::JoinHandle;
 
@@ -36,15 +37,14 @@ impl RowWriter {
     /// Starts the writer thread on `writer` (the header already written) for rows of `width`
     /// values.
     ///
-    /// The rows are written without the csv crate's check of each field for characters that
-    /// need quotes (the paper run's CSV thread: 767 M instructions with it, 658 M without): a
-    /// formatted number never holds a comma, a quote or a line break. The header went through
-    /// `writer`, which quotes what needs it.
+    /// The rows are written as their numbers joined by commas, a line each: the text the csv
+    /// crate writes for them (a formatted number never holds a comma, a quote or a line break,
+    /// so nothing is quoted), without its per-field work (the bench run's CSV thread: 31.8 M
+    /// instructions through the crate with its quoting check off, BENCHMARKS.md "2026-12-25
+    /// evening"). The header went through `writer`, which quotes what needs it.
     pub fn spawn(writer: ::csv::Writer<File>, width: usize) -> std::io::Result<RowWriter> {
         let file = writer.into_inner().map_err(|e| e.into_error())?;
-        let writer = ::csv::WriterBuilder::new()
-            .quote_style(::csv::QuoteStyle::Never)
-            .from_writer(file);
+        let writer = BufWriter::new(file);
         let (to_writer, batches) = mpsc::sync_channel::<Vec<f64>>(QUEUED_BATCHES);
         let (give_back, written) = mpsc::channel();
         let thread = std::thread::Builder::new()
@@ -127,26 +127,29 @@ impl Drop for RowWriter {
 
 /// The writer thread: formats and writes each batch, hands its buffer back, flushes at the end.
 fn write_batches(
-    mut writer: ::csv::Writer<File>,
+    mut out: BufWriter<File>,
     width: usize,
     batches: &Receiver<Vec<f64>>,
     give_back: &mpsc::Sender<Vec<f64>>,
 ) -> Result<(), ::csv::Error> {
-    let mut cell = String::new();
+    let mut text = String::new();
     for mut batch in batches {
         for row in batch.chunks(width) {
-            for &v in row {
-                cell.clear();
-                write_f64(&mut cell, v);
-                writer.write_field(&cell)?;
+            for (k, &v) in row.iter().enumerate() {
+                if k > 0 {
+                    text.push(',');
+                }
+                write_f64(&mut text, v);
             }
-            writer.write_record(None::<&[u8]>)?;
+            text.push('\n');
         }
+        out.write_all(text.as_bytes())?;
+        text.clear();
         batch.clear();
         // The flight may be gone already; then the buffer is simply freed.
         let _ = give_back.send(batch);
     }
-    writer.flush()?;
+    out.flush()?;
     Ok(())
 }
 
