@@ -61,6 +61,7 @@
 
 mod blueprint;
 mod columns;
+mod rrd_file;
 mod scene;
 mod series;
 mod sinks;
@@ -117,6 +118,8 @@ impl Default for RerunParameters {
 pub struct RerunRecorder {
     params: RerunParameters,
     live: Vec<RerunMode>,
+    /// The `.rrd` files among the destinations, whose failed writes `finish` reports.
+    files: Vec<rrd_file::RrdFile>,
     state: State,
 }
 
@@ -192,6 +195,7 @@ impl RerunRecorder {
         Ok(Self {
             params,
             live: d.live,
+            files: d.files,
             state: State::Ready(d.sinks),
         })
     }
@@ -201,6 +205,7 @@ impl RerunRecorder {
         Self {
             params: RerunParameters::default(),
             live: Vec::new(),
+            files: Vec::new(),
             state: State::Ready(Vec::new()),
         }
     }
@@ -433,13 +438,20 @@ impl Recorder for RerunRecorder {
                 &TextLog::new(format!("outcome: {outcome}")).with_level(level),
             )
             .map_err(sdk_err)?;
-        if let Err(e) = f.rec.flush_blocking() {
-            // A viewer closed mid-flight; files are still complete once the stream drops.
-            eprintln!("warning: rerun: not everything reached the viewer: {e}");
+        // A viewer is waiting for the last records; a file gets them when the stream drops.
+        let viewer = self.live.iter().any(|m| !matches!(m, RerunMode::Save(_)));
+        if viewer {
+            if let Err(e) = f.rec.flush_blocking() {
+                // A viewer closed mid-flight; files are still complete once the stream drops.
+                eprintln!("warning: rerun: not everything reached the viewer: {e}");
+            }
         }
-        // Dropping the stream joins its sink thread, which writes the .rrd footer.
+        // Dropping the stream drops its sinks; each file's joins its writer, which finishes
+        // the file.
         drop(f);
-        Ok(())
+        self.files
+            .iter()
+            .try_for_each(rrd_file::RrdFile::take_error)
     }
 }
 

@@ -1,4 +1,5 @@
-//! Opening the destinations of a recording: files, a spawned viewer, a remote viewer.
+//! Opening the destinations of a recording: files (quadlab's own sink, `rrd_file.rs`), a
+//! spawned viewer, a remote viewer.
 //!
 //! All destinations feed one `RecordingStream` through the SDK's `MultiSink`, so saving and
 //! live viewing share one encoding of each step. A viewer that cannot be reached is left out
@@ -7,10 +8,11 @@
 //! an absent server forever while its 100-message queue fills, after which every log call
 //! would block.
 
+use super::rrd_file::{RrdFile, RrdFileSink};
 use super::RerunParameters;
 use crate::telemetry::{RerunMode, TelemetryError};
 use ::rerun::external::re_uri::ProxyUri;
-use ::rerun::sink::{FileSink, FileSinkError, GrpcSink, GrpcSinkConnectionState, LogSink};
+use ::rerun::sink::{GrpcSink, GrpcSinkConnectionState, LogSink};
 use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
 use std::time::{Duration, Instant};
 
@@ -18,6 +20,8 @@ use std::time::{Duration, Instant};
 pub(super) struct Destinations {
     pub sinks: Vec<Box<dyn LogSink>>,
     pub live: Vec<RerunMode>,
+    /// The `.rrd` files among them.
+    pub files: Vec<RrdFile>,
 }
 
 /// Opens every requested destination. A file that cannot be created is an error (the user
@@ -29,6 +33,7 @@ pub(super) fn open(
     let mut out = Destinations {
         sinks: Vec::new(),
         live: Vec::new(),
+        files: Vec::new(),
     };
     for mode in modes {
         if *mode == RerunMode::Off || out.live.contains(mode) {
@@ -36,13 +41,15 @@ pub(super) fn open(
         }
         let sink: Option<Box<dyn LogSink>> = match mode {
             RerunMode::Off => None,
-            RerunMode::Save(path) => Some(Box::new(FileSink::new(path).map_err(|e| match e {
-                FileSinkError::CreateFile { source, path } => TelemetryError::Io { path, source },
-                other => TelemetryError::Other(format!(
-                    "cannot write rerun recording {}: {other}",
-                    path.display()
-                )),
-            })?)),
+            RerunMode::Save(path) => {
+                let (sink, file) =
+                    RrdFileSink::create(path).map_err(|source| TelemetryError::Io {
+                        path: path.clone(),
+                        source,
+                    })?;
+                out.files.push(file);
+                Some(Box::new(sink))
+            }
             RerunMode::Spawn => spawn_viewer(params)
                 .map_err(|why| warn_no_viewer(mode, &why, modes))
                 .ok()
