@@ -85,9 +85,11 @@ batch)
     ;;
 recording)
     # What a rerun recording holds: each plotted line and 3D value, read back with rerun's own
-    # Python reader and compared with the flight's CSVs.
+    # Python reader and compared with the flight's CSVs; and the .rrd file sink (its footer, its
+    # write errors).
     FILES=(src/telemetry/rerun/columns.rs src/telemetry/rerun/series.rs
-        src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs src/telemetry/rerun/trail.rs)
+        src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs src/telemetry/rerun/trail.rs
+        src/telemetry/rerun/rrd_file.rs)
     TESTS=(--lib --test rerun_readback)
     ;;
 csv)

@@ -254,6 +254,34 @@ mod tests {
         }
     }
 
+    /// A flush (what a flight a viewer watches asks for at its end) puts everything sent so
+    /// far into the file, not only into the sink's buffer; the footer follows at the close.
+    #[test]
+    fn a_flush_writes_everything_sent_so_far_into_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("flushed.rrd");
+        let (sink, file) = RrdFileSink::create(&path).unwrap();
+        let rec = ::rerun::RecordingStreamBuilder::new("quadlab_test")
+            .set_sinks(vec![Box::new(sink) as Box<dyn LogSink>])
+            .unwrap();
+        let size = || std::fs::metadata(&path).unwrap().len();
+        let header = size();
+        for i in 0..100 {
+            rec.set_time_sequence("step", i);
+            rec.log("x", &::rerun::Scalars::single(f64::from(i).sin()))
+                .unwrap();
+        }
+        rec.flush_blocking().unwrap();
+        let flushed = size();
+        assert!(
+            flushed > header + 800,
+            "{header} B, then {flushed} B after the flush"
+        );
+        drop(rec);
+        assert!(size() > flushed, "the footer comes last");
+        assert!(file.take_error().is_ok());
+    }
+
     /// Takes `room` bytes, then fails every write as a full disk does.
     struct FillsUp {
         room: usize,
