@@ -40,8 +40,9 @@ pub struct RunOptions {
 /// A run that could not produce its outputs.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
-    /// A file could not be written.
-    #[error("{0}")]
+    /// A file could not be written. Transparent: the recorder's error says which file and why,
+    /// and a second copy of its text in the chain said it twice more.
+    #[error(transparent)]
     Telemetry(#[from] TelemetryError),
     /// The run directory could not be created or written.
     #[error("{path}: {source}")]
