@@ -439,8 +439,7 @@ impl Recorder for RerunRecorder {
             )
             .map_err(sdk_err)?;
         // A viewer is waiting for the last records; a file gets them when the stream drops.
-        let viewer = self.live.iter().any(|m| !matches!(m, RerunMode::Save(_)));
-        if viewer {
+        if a_viewer_watches(&self.live) {
             if let Err(e) = f.rec.flush_blocking() {
                 // A viewer closed mid-flight; files are still complete once the stream drops.
                 eprintln!("warning: rerun: not everything reached the viewer: {e}");
@@ -483,6 +482,12 @@ fn expected_records(info: &FlightInfo<'_>) -> usize {
     (info.duration_s * info.log_rate_hz).round().max(0.0) as usize + 1
 }
 
+/// Whether a viewer (spawned or at an address) is among the live destinations.
+fn a_viewer_watches(live: &[RerunMode]) -> bool {
+    live.iter()
+        .any(|m| matches!(m, RerunMode::Spawn | RerunMode::Connect(_)))
+}
+
 /// How many records to buffer for these destinations, for a flight expected to log
 /// `expected` records: [`LIVE_BATCH`] if a viewer receives them; else the flight cut into
 /// equal parts of at most [`FILE_BATCH`]. Equal parts, because a chunk of one row costs the
@@ -490,10 +495,7 @@ fn expected_records(info: &FlightInfo<'_>) -> usize {
 /// batches of 1000 left a one-row chunk per entity at the end (BENCHMARKS.md, 2026-12-25);
 /// a 20 s flight at 1 kHz logs 20 001, six sends of 3334.
 fn batch_records(live: &[RerunMode], expected: usize) -> usize {
-    let viewer = live
-        .iter()
-        .any(|m| matches!(m, RerunMode::Spawn | RerunMode::Connect(_)));
-    if viewer {
+    if a_viewer_watches(live) {
         LIVE_BATCH
     } else {
         let expected = expected.max(1);

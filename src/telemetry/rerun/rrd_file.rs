@@ -106,7 +106,8 @@ fn into_io(e: EncodeError) -> std::io::Error {
     }
 }
 
-/// The writer thread: every message in order, then the footer once the queue closes. After a failed write it only drains the queue, so the flight is never blocked.
+/// The writer thread: every message in order, then the footer once the queue closes. After a
+/// failed write it only drains the queue, so the flight is never blocked.
 fn write_stream<W: Write>(mut encoder: Encoder<W>, rx: &Receiver<Command>, shared: &Shared) {
     let fail = |e: std::io::Error| {
         if let Ok(mut slot) = shared.error.lock() {
