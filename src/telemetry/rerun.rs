@@ -156,6 +156,9 @@ struct Flight {
     /// Vehicle 0's records buffered since the last send: one count for every vehicle and the
     /// world, which are recorded at the same instants.
     pending_records: usize,
+    /// Whether the static rows logged before the first record have been pushed on
+    /// ([`Flight::step`]).
+    statics_pushed: bool,
 }
 
 /// Where a joint's sensed position is plotted, and the readings not yet sent.
@@ -290,6 +293,7 @@ impl Recorder for RerunRecorder {
             world: None,
             batch: batch_records(&self.live, expected_records(info)),
             pending_records: 0,
+            statics_pushed: false,
             joint_sensed: info
                 .airframe
                 .articulation
@@ -532,6 +536,16 @@ impl Flight {
         if self.pending_records >= self.batch {
             self.send_buffered()?;
         }
+        if !self.statics_pushed {
+            // The static rows every `begin` logged (meshes, series names and colours, …) wait
+            // in the SDK's batcher for its 200 ms tick, which a short saved flight never sees:
+            // they were batched, forwarded and encoded after its last tick, ~30 chunks that
+            // kept the flight's process waiting. Pushed on now, they are encoded while it
+            // flies. Only the flush's start waits (the batcher building those chunks); a file
+            // that fails to take them is reported by `finish`.
+            let _ = self.rec.flush_async();
+            self.statics_pushed = true;
+        }
         self.pending_records += 1;
         let rec = &self.rec;
         rec.set_duration_secs(self.timeline, r.t);
@@ -568,6 +582,62 @@ impl Flight {
 
 #[cfg(test)]
 mod tests {
+    /// The static rows the begins log (series names and colours, meshes) leave the SDK's
+    /// batcher with the first record, so a saved flight encodes them while it flies instead
+    /// of after its last tick: a sink whose batcher never flushes on its own receives them
+    /// while the flight is still going.
+    #[test]
+    fn static_rows_leave_the_batcher_with_the_first_record() {
+        use super::{RerunRecorder, State};
+        use crate::telemetry::test_support::{flight_info, synthetic_record, test_airframe};
+        use crate::telemetry::{paths, Recorder, RerunMode, RerunParameters};
+        use ::rerun::log::{ChunkBatcherConfig, LogMsg};
+        use ::rerun::sink::{LogSink, SinkFlushError};
+        use std::sync::{Arc, Mutex};
+        use std::time::{Duration, Instant};
+
+        /// Keeps the entity path of every chunk it receives.
+        struct Tap(Arc<Mutex<Vec<String>>>);
+        impl LogSink for Tap {
+            fn send(&self, msg: LogMsg) {
+                if let LogMsg::ArrowMsg(_, a) = &msg {
+                    if let Some(p) = a.batch.schema().metadata().get("rerun:entity_path") {
+                        self.0.lock().unwrap().push(p.clone());
+                    }
+                }
+            }
+            fn flush_blocking(&self, _: Duration) -> Result<(), SinkFlushError> {
+                Ok(())
+            }
+            fn default_batcher_config(&self) -> ChunkBatcherConfig {
+                ChunkBatcherConfig::NEVER
+            }
+        }
+
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let mut rec = RerunRecorder {
+            params: RerunParameters::default(),
+            live: vec![RerunMode::Save("tap.rrd".into())],
+            files: Vec::new(),
+            state: State::Ready(vec![Box::new(Tap(seen.clone()))]),
+        };
+        let airframe = test_airframe(4);
+        rec.begin(&flight_info(&airframe)).unwrap();
+        rec.record(&synthetic_record(0.0, 4)).unwrap();
+        // A series' name and colour are static rows of its entity.
+        let styled = format!("/{}/x", paths::PLOTS_POSITION);
+        let deadline = Instant::now() + Duration::from_secs(30);
+        while !seen.lock().unwrap().contains(&styled) {
+            assert!(
+                Instant::now() < deadline,
+                "{styled} not received while flying; got {:?}",
+                seen.lock().unwrap()
+            );
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        rec.finish(&crate::outcome::Outcome::Completed).unwrap();
+    }
+
     #[test]
     fn default_address_matches_the_sdk() {
         assert_eq!(
