@@ -17,6 +17,7 @@ criterion_dir="${CRITERION_HOME:-$target_dir/criterion}"
 run_info="$criterion_dir/quadlab-run.env"
 if [[ "${1:-}" != "--no-run" ]]; then
     load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+    pauses_before="$(benches/host_pauses.py)"
     # shellcheck disable=SC2086
     cargo bench --bench tick --bench flight --bench campaign --bench multibody --bench fleet \
         --bench articulated -- --noplot ${BENCH_ARGS:-}
@@ -24,6 +25,8 @@ if [[ "${1:-}" != "--no-run" ]]; then
         echo "WHEN='$(date '+%Y-%m-%d %H:%M')'"
         echo "LOAD_BEFORE='$load_before'"
         echo "LOAD_AFTER='$(cut -d' ' -f1-3 /proc/loadavg)'"
+        echo "PAUSES_BEFORE='$pauses_before'"
+        echo "PAUSES_AFTER='$(benches/host_pauses.py)'"
         echo "COMMIT='$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src benches Cargo.toml || echo '+dirty')'"
         echo "RUSTC='$(rustc --version)'"
         echo "NPROC='$(nproc)'"
@@ -32,7 +35,10 @@ if [[ "${1:-}" != "--no-run" ]]; then
 fi
 # shellcheck disable=SC1090
 source "$run_info"
-export WHEN LOAD_BEFORE LOAD_AFTER COMMIT RUSTC NPROC CPU
+# Tables from before the host-pause probe have none.
+PAUSES_BEFORE="${PAUSES_BEFORE:-not measured}"
+PAUSES_AFTER="${PAUSES_AFTER:-not measured}"
+export WHEN LOAD_BEFORE LOAD_AFTER COMMIT RUSTC NPROC CPU PAUSES_BEFORE PAUSES_AFTER
 
 CRITERION_DIR="$criterion_dir" python3 - <<'PY'
 import json, os, re
@@ -136,7 +142,8 @@ machine = (
     f"Measured {when} at commit `{os.environ['COMMIT']}` with {os.environ['RUSTC']}, "
     f"bench profile, on {os.environ['NPROC']} × {os.environ['CPU']}; "
     f"load average (1/5/15 min) {os.environ['LOAD_BEFORE']} before the run, "
-    f"{os.environ['LOAD_AFTER']} after."
+    f"{os.environ['LOAD_AFTER']} after; host pauses (`benches/host_pauses.py`) "
+    f"{os.environ['PAUSES_BEFORE']} before, {os.environ['PAUSES_AFTER']} after."
 )
 block = f"{machine}\n\n{ratios}\n\nThe times behind them (criterion medians):\n\n{times}\n"
 
