@@ -3,7 +3,10 @@
 //!
 //! Building the flight's setup (controller, wind, trajectory) is left out of the timing; the
 //! recorders' creation, every record, and their `finish` (flushing, the .rrd footer) are in it,
-//! since a run pays for all of them.
+//! since a run pays for all of them. Each recorded flight writes a file that did not exist, the
+//! last one removed untimed, as a user's first run does: overwriting the same path made every
+//! iteration pay ext4 for truncating the last flight's file (which then writes the new one's
+//! data out on close), a cost `quadlab run` only has with `--force`.
 
 mod common;
 
@@ -31,7 +34,7 @@ fn flight(c: &mut Criterion) {
     let csv_path = dir.path().join("timeseries.csv");
     g.bench_function("record_csv_100hz", |b| {
         b.iter_batched(
-            || setup(&sc),
+            || fresh(&csv_path, setup(&sc)),
             |s| {
                 let mut csv = CsvRecorder::new(&csv_path);
                 black_box(fly(s, &mut [&mut csv]).expect("the CSV is written"))
@@ -45,7 +48,7 @@ fn flight(c: &mut Criterion) {
         let rrd = dir.path().join("recording.rrd");
         g.bench_function("record_rerun_save_100hz", |b| {
             b.iter_batched(
-                || setup(&sc),
+                || fresh(&rrd, setup(&sc)),
                 |s| {
                     let mut rerun = RerunRecorder::new(&[RerunMode::Save(rrd.clone())])
                         .expect("the .rrd opens");
@@ -58,6 +61,16 @@ fn flight(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// `setup`, once `path` (the last iteration's file) is gone.
+fn fresh<T>(path: &std::path::Path, setup: T) -> T {
+    match std::fs::remove_file(path) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => panic!("cannot remove {}: {e}", path.display()),
+    }
+    setup
 }
 
 criterion_group!(benches, flight);
