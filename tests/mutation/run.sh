@@ -85,11 +85,11 @@ batch)
     ;;
 recording)
     # What a rerun recording holds: each plotted line and 3D value, read back with rerun's own
-    # Python reader and compared with the flight's CSVs; and the .rrd file sink (its footer, its
-    # write errors).
+    # Python reader and compared with the flight's CSVs; the .rrd file sink (its footer, its
+    # write errors); and the recorder itself (when what it buffers goes out).
     FILES=(src/telemetry/rerun/columns.rs src/telemetry/rerun/series.rs
         src/telemetry/rerun/vehicle.rs src/telemetry/rerun/world.rs src/telemetry/rerun/trail.rs
-        src/telemetry/rerun/rrd_file.rs)
+        src/telemetry/rerun/rrd_file.rs src/telemetry/rerun.rs)
     TESTS=(--lib --test rerun_readback)
     ;;
 csv)
