@@ -2,7 +2,8 @@
 # Runs every benchmark in one go and rewrites the figures table of BENCHMARKS.md from
 # criterion's estimates: ratios measured side by side, plus the machine they ran on.
 #
-#   benches/report.sh              run the benches (≈ 11 min), then rewrite the table
+#   benches/report.sh              run the benches (≈ 11 min) and whole `quadlab run`
+#                                  processes (benches/whole_process.py), then rewrite the table
 #   benches/report.sh --no-run     only rewrite the table from the last run's estimates
 #   BENCH_ARGS="--warm-up-time 1" benches/report.sh   extra arguments for criterion
 #
@@ -21,6 +22,9 @@ if [[ "${1:-}" != "--no-run" ]]; then
     # shellcheck disable=SC2086
     cargo bench --bench tick --bench flight --bench campaign --bench multibody --bench fleet \
         --bench articulated -- --noplot ${BENCH_ARGS:-}
+    # What a user feels: the whole process, interleaved rounds of `--rerun off` and `save`.
+    cargo build --release --bin quadlab
+    benches/whole_process.py --json "$criterion_dir/quadlab-whole-process.json"
     {
         echo "WHEN='$(date '+%Y-%m-%d %H:%M')'"
         echo "LOAD_BEFORE='$load_before'"
@@ -44,6 +48,11 @@ CRITERION_DIR="$criterion_dir" python3 - <<'PY'
 import json, os, re
 
 root = os.environ["CRITERION_DIR"]
+try:
+    with open(os.path.join(root, "quadlab-whole-process.json")) as f:
+        whole = json.load(f)
+except FileNotFoundError:
+    whole = None
 
 def median_ns(group, name):
     path = os.path.join(root, group, name, "new", "estimates.json")
@@ -98,6 +107,14 @@ for group, name, what in rows:
         continue
     t[f"{group}/{name}"] = m
     lines.append(f"| `{group}/{name}` | {what} | {fmt_time(m)} | {fmt_time(lo)} – {fmt_time(hi)} |")
+if whole:
+    for name, what in (("off", "--rerun off"), ("save", "--rerun save")):
+        w = whole[name]
+        lines.append(
+            f"| whole process, `{what}` | `quadlab run {whole['scenario']} {what}`, median of "
+            f"{whole['rounds']} interleaved rounds (quartiles in the CI column) | "
+            f"{fmt_time(w['median_ms'] * 1e6)} | {fmt_time(w['p25_ms'] * 1e6)} – {fmt_time(w['p75_ms'] * 1e6)} |"
+        )
 times = "\n".join(lines)
 
 def ratio(a, b):
@@ -122,6 +139,8 @@ figures = [
     ("campaign flights side by side ÷ alone (1 thread)", ratio("campaign_mismatch_40/side_by_side", "campaign_mismatch_40/alone"), "—", None, "{:.2f}"),
     ("CSV at 100 Hz: added wall time", ratio("flight_10s/record_csv_100hz", "flight_10s/record_off") - 1, "—", None, "{:+.1%}"),
     ("rerun save at 100 Hz: added wall time", ratio("flight_10s/record_rerun_save_100hz", "flight_10s/record_off") - 1, "≤ +30 %", lambda v: v <= 0.30, "{:+.1%}"),
+    ("whole process `quadlab run` of the bench scenario (load, fly, CSV, metrics, summary), × real time", whole["real_time_factor"] if whole else float("nan"), "≥ 300 (issue 17)", lambda v: v >= 300, "{:.0f}"),
+    ("whole process: rerun save at 100 Hz, added wall time", whole["save_added"] if whole else float("nan"), "≤ +30 % (issue 17)", lambda v: v <= 0.30, "{:+.1%}"),
     ("multi-body: real-time factor, vehicle + rope payload", rtf("payload_flight_10s/rope_payload_record_off"), "—", None, "{:.0f}"),
     ("multi-body: rope payload flight ÷ the vehicle alone", ratio("payload_flight_10s/rope_payload_record_off", "payload_flight_10s/vehicle_only_record_off"), "—", None, "{:.2f}"),
     ("fleet: tick per vehicle, 4 vehicles ÷ 1", per_vehicle(4), "—", None, "{:.2f}"),
