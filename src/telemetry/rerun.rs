@@ -582,60 +582,103 @@ impl Flight {
 
 #[cfg(test)]
 mod tests {
+    use super::{RerunRecorder, State};
+    use crate::telemetry::test_support::{flight_info, synthetic_record, test_airframe};
+    use crate::telemetry::{paths, Recorder, RerunMode, RerunParameters};
+    use ::rerun::log::{ChunkBatcherConfig, LogMsg};
+    use ::rerun::sink::{LogSink, SinkFlushError};
+    use std::sync::{Arc, Mutex};
+    use std::time::{Duration, Instant};
+
+    /// The entity path and row count of every chunk a [`Tap`] received.
+    type Received = Arc<Mutex<Vec<(String, usize)>>>;
+
+    /// Keeps what it receives; its batcher never flushes on its own (only when asked to and
+    /// when the stream drops).
+    struct Tap(Received);
+    impl LogSink for Tap {
+        fn send(&self, msg: LogMsg) {
+            if let LogMsg::ArrowMsg(_, a) = &msg {
+                if let Some(p) = a.batch.schema().metadata().get("rerun:entity_path") {
+                    self.0.lock().unwrap().push((p.clone(), a.batch.num_rows()));
+                }
+            }
+        }
+        fn flush_blocking(&self, _: Duration) -> Result<(), SinkFlushError> {
+            Ok(())
+        }
+        fn default_batcher_config(&self) -> ChunkBatcherConfig {
+            ChunkBatcherConfig::NEVER
+        }
+    }
+
+    /// A recorder saving "to a file" whose only sink is a [`Tap`].
+    fn tapped() -> (RerunRecorder, Received) {
+        let received = Received::default();
+        let rec = RerunRecorder {
+            params: RerunParameters::default(),
+            live: vec![RerunMode::Save("tap.rrd".into())],
+            files: Vec::new(),
+            state: State::Ready(vec![Box::new(Tap(received.clone()))]),
+        };
+        (rec, received)
+    }
+
     /// The static rows the begins log (series names and colours, meshes) leave the SDK's
     /// batcher with the first record, so a saved flight encodes them while it flies instead
     /// of after its last tick: a sink whose batcher never flushes on its own receives them
     /// while the flight is still going.
     #[test]
     fn static_rows_leave_the_batcher_with_the_first_record() {
-        use super::{RerunRecorder, State};
-        use crate::telemetry::test_support::{flight_info, synthetic_record, test_airframe};
-        use crate::telemetry::{paths, Recorder, RerunMode, RerunParameters};
-        use ::rerun::log::{ChunkBatcherConfig, LogMsg};
-        use ::rerun::sink::{LogSink, SinkFlushError};
-        use std::sync::{Arc, Mutex};
-        use std::time::{Duration, Instant};
-
-        /// Keeps the entity path of every chunk it receives.
-        struct Tap(Arc<Mutex<Vec<String>>>);
-        impl LogSink for Tap {
-            fn send(&self, msg: LogMsg) {
-                if let LogMsg::ArrowMsg(_, a) = &msg {
-                    if let Some(p) = a.batch.schema().metadata().get("rerun:entity_path") {
-                        self.0.lock().unwrap().push(p.clone());
-                    }
-                }
-            }
-            fn flush_blocking(&self, _: Duration) -> Result<(), SinkFlushError> {
-                Ok(())
-            }
-            fn default_batcher_config(&self) -> ChunkBatcherConfig {
-                ChunkBatcherConfig::NEVER
-            }
-        }
-
-        let seen = Arc::new(Mutex::new(Vec::new()));
-        let mut rec = RerunRecorder {
-            params: RerunParameters::default(),
-            live: vec![RerunMode::Save("tap.rrd".into())],
-            files: Vec::new(),
-            state: State::Ready(vec![Box::new(Tap(seen.clone()))]),
-        };
+        let (mut rec, received) = tapped();
         let airframe = test_airframe(4);
         rec.begin(&flight_info(&airframe)).unwrap();
         rec.record(&synthetic_record(0.0, 4)).unwrap();
         // A series' name and colour are static rows of its entity.
         let styled = format!("/{}/x", paths::PLOTS_POSITION);
         let deadline = Instant::now() + Duration::from_secs(30);
-        while !seen.lock().unwrap().contains(&styled) {
+        while !received.lock().unwrap().iter().any(|(p, _)| *p == styled) {
             assert!(
                 Instant::now() < deadline,
                 "{styled} not received while flying; got {:?}",
-                seen.lock().unwrap()
+                received.lock().unwrap()
             );
             std::thread::sleep(Duration::from_millis(5));
         }
         rec.finish(&crate::outcome::Outcome::Completed).unwrap();
+    }
+
+    /// The event log says that the flight begins, when the vehicle touches the ground and when
+    /// it leaves it (and that it starts on it, if it does), once per change, then the flight's
+    /// outcome.
+    #[test]
+    fn the_event_log_holds_each_change_of_contact_and_the_outcome() {
+        // (contact at each record, events expected: the beginning + changes + the outcome)
+        let cases: [(&[bool], usize); 3] = [
+            (&[false, false, true, true, false, false], 1 + 2 + 1),
+            (&[true, true, false, true], 1 + 3 + 1),
+            (&[false, false, false], 1 + 1),
+        ];
+        for (contacts, expected) in cases {
+            let (mut rec, received) = tapped();
+            let airframe = test_airframe(4);
+            rec.begin(&flight_info(&airframe)).unwrap();
+            for (i, &contact) in contacts.iter().enumerate() {
+                let mut r = synthetic_record(i as f64 * 0.01, 4);
+                r.in_contact = contact;
+                rec.record(&r).unwrap();
+            }
+            rec.finish(&crate::outcome::Outcome::Completed).unwrap();
+            let events = format!("/{}", paths::EVENTS);
+            let logged: usize = received
+                .lock()
+                .unwrap()
+                .iter()
+                .filter(|(p, _)| *p == events)
+                .map(|(_, rows)| rows)
+                .sum();
+            assert_eq!(logged, expected, "contacts {contacts:?}");
+        }
     }
 
     #[test]
