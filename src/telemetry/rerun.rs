@@ -649,17 +649,18 @@ mod tests {
     }
 
     /// The event log says that the flight begins, when the vehicle touches the ground and when
-    /// it leaves it (and that it starts on it, if it does), once per change, then the flight's
-    /// outcome.
+    /// it leaves it (and that it starts on it, if it does), once per change, every event the
+    /// flight reports (a fault, a gust), then the flight's outcome.
     #[test]
     fn the_event_log_holds_each_change_of_contact_and_the_outcome() {
-        // (contact at each record, events expected: the beginning + changes + the outcome)
-        let cases: [(&[bool], usize); 3] = [
-            (&[false, false, true, true, false, false], 1 + 2 + 1),
-            (&[true, true, false, true], 1 + 3 + 1),
-            (&[false, false, false], 1 + 1),
+        // (contact at each record, events reported at the first record, events expected: the
+        // beginning + changes of contact + those reported + the outcome)
+        let cases: [(&[bool], usize, usize); 3] = [
+            (&[false, false, true, true, false, false], 2, 1 + 2 + 2 + 1),
+            (&[true, true, false, true], 0, 1 + 3 + 1),
+            (&[false, false, false], 0, 1 + 1),
         ];
-        for (contacts, expected) in cases {
+        for (contacts, reported, expected) in cases {
             let (mut rec, received) = tapped();
             let airframe = test_airframe(4);
             rec.begin(&flight_info(&airframe)).unwrap();
@@ -667,6 +668,11 @@ mod tests {
                 let mut r = synthetic_record(i as f64 * 0.01, 4);
                 r.in_contact = contact;
                 rec.record(&r).unwrap();
+                if i == 0 {
+                    for k in 0..reported {
+                        rec.event(r.t, &format!("event {k}")).unwrap();
+                    }
+                }
             }
             rec.finish(&crate::outcome::Outcome::Completed).unwrap();
             let events = format!("/{}", paths::EVENTS);
@@ -679,6 +685,20 @@ mod tests {
                 .sum();
             assert_eq!(logged, expected, "contacts {contacts:?}");
         }
+    }
+
+    /// A recorder with somewhere to send says it records; one with nowhere (off, nothing
+    /// asked, or disabled) says it does not.
+    #[test]
+    fn a_recorder_is_enabled_exactly_when_something_receives_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = RerunMode::Save(dir.path().join("a.rrd"));
+        let saving = RerunRecorder::new(std::slice::from_ref(&file)).unwrap();
+        assert!(saving.is_enabled());
+        assert_eq!(saving.live_modes(), [file]);
+        assert!(!RerunRecorder::new(&[RerunMode::Off]).unwrap().is_enabled());
+        assert!(!RerunRecorder::new(&[]).unwrap().is_enabled());
+        assert!(!RerunRecorder::disabled().is_enabled());
     }
 
     #[test]
